@@ -1,0 +1,5 @@
+"""Bodies at the end of a cable: towed bodies, kites, balloons, buoys."""
+
+from .body import Body
+
+__all__ = ["Body"]

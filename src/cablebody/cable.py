@@ -1,0 +1,108 @@
+"""Cable properties: geometry, mass, weight, stiffness, added mass and drag law."""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from .loads import AnyDragLaw
+from .units import Force, ForcePerLength, Length, MassPerLength
+
+__all__ = ["Cable", "CableProperties"]
+
+
+class Cable(BaseModel):
+    """A uniform cable, as the case file gives it.
+
+    Give the mass as ``mass_per_length`` or ``weight_in_air`` (one of them). The weight in
+    the fluid is ``weight_in_water`` if given (a measured value, as in Vaz & Patel Table 1),
+    otherwise the weight in air less the buoyancy of a cylinder of the cable's diameter.
+
+    Parameters
+    ----------
+    length : m
+        Unstretched length.
+    diameter : m
+        Hydrodynamic and displacement diameter.
+    mass_per_length : kg/m, optional
+    weight_in_air : N/m, optional
+    weight_in_water : N/m, optional
+        Weight in the fluid per unit length (negative for a buoyant line).
+    axial_stiffness : N, optional
+        ``EA``. Absent means inextensible.
+    added_mass_coefficient : float
+        ``C_a`` on normal acceleration; 1 is the potential-flow value of a circular cylinder.
+    drag : drag law, optional
+        One of ``normal-tangential``, ``hoerner``, ``breslin`` (see :mod:`cablebody.loads`).
+        Required whenever the fluid moves relative to the cable.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    length: Length = Field(gt=0)
+    diameter: Length = Field(gt=0)
+    mass_per_length: MassPerLength | None = Field(default=None, gt=0)
+    weight_in_air: ForcePerLength | None = Field(default=None, gt=0)
+    weight_in_water: ForcePerLength | None = None
+    axial_stiffness: Force | None = Field(default=None, gt=0)
+    added_mass_coefficient: float = Field(default=1.0, ge=0, allow_inf_nan=False)
+    drag: AnyDragLaw | None = None
+
+    @model_validator(mode="after")
+    def _mass_given_once(self):
+        if self.mass_per_length is None and self.weight_in_air is None:
+            raise ValueError("give the cable's 'mass_per_length' or its 'weight_in_air'")
+        if self.mass_per_length is not None and self.weight_in_air is not None:
+            raise ValueError(
+                "give the cable's 'mass_per_length' or its 'weight_in_air', not both"
+            )
+        return self
+
+    @property
+    def area(self) -> float:
+        """Displacement area ``pi d^2 / 4``, m^2."""
+        return math.pi * self.diameter**2 / 4
+
+    def with_length(self, length: float) -> Cable:
+        """The same cable with another unstretched length (m)."""
+        return self.model_copy(update={"length": float(length)})
+
+    def properties(self, density: float, gravity: float) -> CableProperties:
+        """The SI numbers the solvers use, for a fluid of this density and gravity."""
+        if self.mass_per_length is not None:
+            mass = self.mass_per_length
+        else:
+            mass = self.weight_in_air / gravity
+        if self.weight_in_water is not None:
+            wet = self.weight_in_water
+        else:
+            wet = mass * gravity - density * gravity * self.area
+        return CableProperties(
+            length=self.length,
+            diameter=self.diameter,
+            mass_per_length=mass,
+            weight_in_air=mass * gravity,
+            weight_in_fluid=wet,
+            axial_stiffness=self.axial_stiffness,
+            added_mass_per_length=self.added_mass_coefficient * density * self.area,
+        )
+
+
+class CableProperties(BaseModel):
+    """Derived SI properties of a cable in a given fluid (what the numerical core reads)."""
+
+    model_config = ConfigDict(frozen=True)
+
+    length: float
+    diameter: float
+    mass_per_length: float
+    weight_in_air: float
+    weight_in_fluid: float
+    axial_stiffness: float | None
+    added_mass_per_length: float
+
+    @property
+    def compliance(self) -> float:
+        """``1/EA`` (0 for an inextensible cable), 1/N."""
+        return 0.0 if self.axial_stiffness is None else 1.0 / self.axial_stiffness

@@ -1,0 +1,293 @@
+"""The case: fluid, cable, optional body and the operating condition, read from TOML.
+
+A case is a value. :func:`load_case` reads and checks a file once; ``case.replace`` returns
+a new case with fields changed by dotted path (units allowed). Exactly one operating
+condition is given: ``[tow]`` (a towed cable), ``[tether]`` (an anchored cable holding a
+lifting or buoyant body up) or ``[ends]`` (both end positions given: a suspended or moored
+line).
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import enum
+import math
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .bodies import Body
+from .cable import Cable
+from .environment import Fluid
+from .units import Length, Speed
+
+__all__ = [
+    "Case",
+    "CaseError",
+    "Configuration",
+    "Ends",
+    "Seabed",
+    "StaticsSettings",
+    "Tether",
+    "Tow",
+    "load_case",
+]
+
+_MODEL = ConfigDict(extra="forbid", frozen=True)
+
+
+class CaseError(ValueError):
+    """A case that cannot be read or is not physically meaningful (one line, user's words)."""
+
+
+class Configuration(enum.Enum):
+    """How the cable's ends are held."""
+
+    TOWED = "towed"
+    TETHERED = "tethered"
+    TWO_POINT = "two-point"
+
+
+Point = tuple[Length, Length]
+
+
+class Tow(BaseModel):
+    """A towed cable: the top end moves with the ship at ``speed`` along +x.
+
+    Parameters
+    ----------
+    speed : m/s
+        Tow speed (over ground).
+    point : (x, z) in m
+        Position of the towing point, (0, 0) unless given (at the free surface).
+    """
+
+    model_config = _MODEL
+
+    speed: Speed = Field(ge=0)
+    point: Point = (0.0, 0.0)
+
+
+class Tether(BaseModel):
+    """A tethered body: the lower end anchored at ``anchor``, the body at the top."""
+
+    model_config = _MODEL
+
+    anchor: Point = (0.0, 0.0)
+
+
+class Ends(BaseModel):
+    """A line between two given points: ``anchor`` (lower end) and ``fairlead`` (upper)."""
+
+    model_config = _MODEL
+
+    anchor: Point
+    fairlead: Point
+
+    @model_validator(mode="after")
+    def _distinct(self):
+        if self.anchor == self.fairlead:
+            raise ValueError("'anchor' and 'fairlead' are the same point")
+        return self
+
+
+class Seabed(BaseModel):
+    """A flat seabed at the anchor's depth, on which part of the line may rest.
+
+    ``friction`` is the Coulomb coefficient of axial friction (0: frictionless).
+    """
+
+    model_config = _MODEL
+
+    friction: float = Field(default=0.0, ge=0, allow_inf_nan=False)
+
+
+class StaticsSettings(BaseModel):
+    """Numerical settings of the statics.
+
+    Parameters
+    ----------
+    method : "auto", "catenary" or "shooting"
+        ``auto`` uses the closed-form elastic catenary when the fluid is at rest relative
+        to the line and integrates the cable equations otherwise; ``shooting`` forces the
+        integration (a cross-check).
+    rtol : float
+        Relative tolerance of the integration and of the end-condition solve.
+    points : int
+        Number of output points along the cable.
+    """
+
+    model_config = _MODEL
+
+    method: str = Field(default="auto", pattern="^(auto|catenary|shooting)$")
+    rtol: float = Field(default=1e-10, gt=0, lt=1e-2)
+    points: int = Field(default=201, ge=2, le=100_000)
+
+
+class Case(BaseModel):
+    """One problem: what is in the water (or air) and how it is held.
+
+    Build it from Python (``cb.Case(fluid=..., cable=..., tow=...)``, quantities as numbers
+    in SI or strings with units) or with :func:`load_case`.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    fluid: Fluid
+    cable: Cable
+    body: Body | None = None
+    tow: Tow | None = None
+    tether: Tether | None = None
+    ends: Ends | None = None
+    seabed: Seabed | None = None
+    statics: StaticsSettings = StaticsSettings()
+
+    @model_validator(mode="after")
+    def _one_configuration(self):
+        given = [name for name in ("tow", "tether", "ends") if getattr(self, name) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one of [tow], [tether] or [ends] "
+                f"(got {', '.join(given) if given else 'none'})"
+            )
+        if self.tether is not None and self.body is None:
+            raise ValueError("a [tether] case needs the [body] it holds up")
+        if self.seabed is not None and self.ends is None:
+            raise ValueError("[seabed] is only used with [ends] (a moored line)")
+        if self.ends is not None and self.body is not None:
+            raise ValueError("a body is carried by [tow] or [tether] cases, not by [ends]")
+        if self.cable.drag is None and self._stream_moves():
+            raise ValueError(
+                "cable.drag: the fluid moves relative to the cable, so a drag law is needed "
+                '(e.g. drag = { law = "normal-tangential", normal = 1.2 })'
+            )
+        return self
+
+    def _stream_moves(self) -> bool:
+        return not self.fluid.is_quiescent or (self.tow is not None and self.tow.speed != 0)
+
+    @property
+    def configuration(self) -> Configuration:
+        if self.tow is not None:
+            return Configuration.TOWED
+        if self.tether is not None:
+            return Configuration.TETHERED
+        return Configuration.TWO_POINT
+
+    def replace(self, changes: dict[str, Any]) -> Case:
+        """A new case with fields changed by dotted path, e.g. ``{"tow.speed": "1.2 m/s"}``.
+
+        Values may carry units. A path to a section that is absent creates it.
+        """
+        data = self.model_dump(exclude_none=True)
+        for path, value in changes.items():
+            _set_path(data, path, value, self)
+        try:
+            return Case.model_validate(data)
+        except ValidationError as error:
+            raise CaseError(format_validation_error(error)) from None
+
+
+def _set_path(data: dict, path: str, value: Any, case: Case) -> None:
+    keys = path.split(".")
+    node = data
+    model: Any = case
+    for depth, key in enumerate(keys):
+        fields = type(model).model_fields if isinstance(model, BaseModel) else None
+        if fields is not None and key not in fields:
+            raise CaseError(f"{path}: unknown field {key!r}{_suggest(key, fields)}")
+        if depth == len(keys) - 1:
+            node[key] = copy.deepcopy(value)
+            return
+        node = node.setdefault(key, {})
+        model = getattr(model, key, None) if isinstance(model, BaseModel) else None
+        if not isinstance(node, dict):
+            raise CaseError(f"{path}: {'.'.join(keys[: depth + 1])} is not a section")
+
+
+def _suggest(key: str, options) -> str:
+    close = difflib.get_close_matches(key, list(options), n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def format_validation_error(error: ValidationError, source: str | None = None) -> str:
+    """One line naming the field and what was expected (the first problem found)."""
+    problems = error.errors()
+    first = problems[0]
+    # Drop discriminator tags (e.g. 'normal-tangential') from the location.
+    loc = [str(p) for p in first["loc"] if not (isinstance(p, str) and "-" in p)]
+    loc = [p for p in loc if p not in ("hoerner", "breslin", "function-before[parse(), float]")]
+    field = ".".join(loc) if loc else "case"
+    kind = first["type"]
+    if kind == "missing":
+        message = "required field is missing"
+    elif kind == "extra_forbidden":
+        parent = _model_at(first["loc"][:-1])
+        options = parent.model_fields if parent is not None else ()
+        message = f"unknown field{_suggest(str(first['loc'][-1]), options)}"
+    elif kind == "union_tag_invalid":
+        message = "unknown drag law; expected one of 'normal-tangential', 'hoerner', 'breslin'"
+    elif kind == "union_tag_not_found":
+        message = "the drag law needs a 'law' key ('normal-tangential', 'hoerner' or 'breslin')"
+    else:
+        message = first["msg"].removeprefix("Value error, ")
+        value = first.get("input")
+        if kind.startswith(("greater", "less")) or kind in ("finite_number",):
+            message = f"{message} (got {value!r})"
+    more = f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
+    prefix = f"{source}: " if source else ""
+    return f"{prefix}{field}: {message}{more if len(problems) > 1 else ''}"
+
+
+def _model_at(loc) -> type[BaseModel] | None:
+    model: Any = Case
+    for key in loc:
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            return None
+        field = model.model_fields.get(str(key))
+        if field is None:
+            from .loads import DRAG_LAWS
+
+            return DRAG_LAWS.get(str(key))
+        annotation = field.annotation
+        args = getattr(annotation, "__args__", ())
+        model = next(
+            (a for a in (annotation, *args) if isinstance(a, type) and issubclass(a, BaseModel)),
+            None,
+        )
+    return model if isinstance(model, type) else None
+
+
+def load_case(path: str | Path) -> Case:
+    """Read a TOML case file.
+
+    Raises
+    ------
+    CaseError
+        With one line naming the file, the field and what was expected.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise CaseError(f"{path}: cannot read the case file ({error.strerror})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise CaseError(f"{path}: not valid TOML ({error})") from None
+    return case_from_dict(data, source=str(path))
+
+
+def case_from_dict(data: dict, source: str | None = None) -> Case:
+    """Build a case from a nested dictionary (as read from TOML)."""
+    try:
+        return Case.model_validate(data)
+    except ValidationError as error:
+        raise CaseError(format_validation_error(error, source)) from None
+
+
+def _finite(value: float) -> bool:
+    return math.isfinite(value)

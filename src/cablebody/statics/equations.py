@@ -1,0 +1,143 @@
+"""The cable equilibrium equations in the vertical plane, integrated in arc length.
+
+State ``y = (x, z, T, phi)`` along the unstretched arc length ``s`` (docs/theory/statics.md,
+section 3): with the effective tension ``T`` and the weight in the fluid ``w'``,
+
+    dT/ds      = w' sin(phi) - (1 + T/EA) f_t
+    T dphi/ds  = w' cos(phi) - (1 + T/EA) f_n
+    dx/ds      = (1 + T/EA) cos(phi)
+    dz/ds      = (1 + T/EA) sin(phi)
+
+(Breslin 1974 eqs A8-A9 and A3-A5 at rest; Vaz & Patel 1995 eqs 7a-7b with no motion).
+The loads ``(f_t, f_n)`` come from the case's drag law for the relative stream ``W(z)``
+resolved on the tangent and normal: ``v_t = W cos(phi)``, ``v_n = -W sin(phi)``. The drag acts
+on the stretched length, the weight on the unstretched length.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ..loads import DragLaw
+from .errors import SlackCableError, StaticsError
+
+__all__ = ["CableEquations", "Trajectory"]
+
+
+@dataclass(frozen=True)
+class CableEquations:
+    """The right-hand side of the equilibrium ODE for one cable in one stream.
+
+    Parameters
+    ----------
+    weight : float
+        Weight in the fluid per unit unstretched length ``w'``, N/m.
+    compliance : float
+        ``1/EA``, 1/N (0: inextensible).
+    density, diameter : float
+        Fluid density (kg/m^3) and cable diameter (m), for the drag law.
+    drag : DragLaw or None
+        The case's drag law (None: no fluid load, e.g. a catenary in still water).
+    stream : callable
+        ``stream(z)``: velocity of the fluid relative to the cable's frame along +x, m/s.
+    uniform : bool
+        True when ``stream`` does not depend on ``z``.
+    """
+
+    weight: float
+    compliance: float
+    density: float
+    diameter: float
+    drag: DragLaw | None
+    stream: Callable[[float], float]
+    uniform: bool
+
+    def loads(self, z: float, phi: float) -> tuple[float, float]:
+        """Fluid load per unit stretched length ``(f_t, f_n)`` on an element at rest, N/m."""
+        if self.drag is None:
+            return 0.0, 0.0
+        w = float(self.stream(z))
+        return self.drag.loads(self.density, self.diameter, w * math.cos(phi), -w * math.sin(phi))
+
+    def normal_balance(self, z: float, phi: float) -> float:
+        """``w' cos(phi) - f_n``: the net normal load on an element at rest (T = 0 end), N/m."""
+        return self.weight * math.cos(phi) - self.loads(z, phi)[1]
+
+    def rhs(self, s: float, y: np.ndarray) -> np.ndarray:
+        x, z, tension, phi = y
+        stretch = 1.0 + tension * self.compliance
+        f_t, f_n = self.loads(z, phi)
+        cos_phi, sin_phi = math.cos(phi), math.sin(phi)
+        return np.array(
+            [
+                stretch * cos_phi,
+                stretch * sin_phi,
+                self.weight * sin_phi - stretch * f_t,
+                (self.weight * cos_phi - stretch * f_n) / tension,
+            ]
+        )
+
+    def integrate(
+        self,
+        start: float,
+        end: float,
+        y0,
+        rtol: float,
+        tension_scale: float,
+        length_scale: float,
+        dense: bool = False,
+    ) -> Trajectory:
+        """Integrate from arc length ``start`` to ``end`` (either direction).
+
+        Stops with :class:`SlackCableError` if the tension reaches zero on the way.
+
+        Parameters
+        ----------
+        y0 : sequence of 4 floats
+            ``(x, z, T, phi)`` at ``start``.
+        tension_scale, length_scale : float
+            Typical tension (N) and length (m), for the absolute tolerances.
+        """
+        atol = rtol * np.array([length_scale, length_scale, tension_scale, 1.0])
+
+        def slack(s, y):
+            return y[2]
+
+        slack.terminal = True
+        slack.direction = -1
+        solution = solve_ivp(
+            self.rhs,
+            (start, end),
+            np.asarray(y0, float),
+            method="DOP853",
+            rtol=rtol,
+            atol=atol,
+            dense_output=dense,
+            events=slack,
+        )
+        if solution.status == 1:
+            where = float(solution.t_events[0][0])
+            raise SlackCableError(
+                f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
+                "the cable would be slack (in compression) there"
+            )
+        if solution.status != 0:
+            raise StaticsError(f"the integration of the cable equations failed: {solution.message}")
+        final = solution.y[:, -1]
+        if not np.all(np.isfinite(final)):
+            raise StaticsError("the integration of the cable equations gave non-finite values")
+        return Trajectory(final=final, solution=solution.sol, steps=len(solution.t) - 1)
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """An integrated stretch of cable: the end state and, if asked, the dense solution."""
+
+    final: np.ndarray
+    solution: Callable | None
+    steps: int

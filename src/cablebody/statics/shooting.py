@@ -1,0 +1,362 @@
+"""Equilibrium of a cable in a stream by integrating the cable equations (shooting).
+
+One solver per configuration (docs/theory/statics.md, section 6):
+
+* **towed**: integrate up from the lower end, whose state is known (a free end sits at the
+  critical angle with zero tension; a towed body fixes the end force). In a uniform stream
+  the shape does not depend on where it starts, so no iteration is needed; in a
+  depth-varying stream the height of the lower end is found by a bracketed 1-D solve.
+* **tethered**: integrate down from the body, whose force fixes the top tension and angle;
+  likewise a 1-D solve on the body's height in a depth-varying stream.
+* **two-point**: shoot from the anchor on the two components of the anchor force, from the
+  closed-form catenary as the first guess, with continuation in the stream when the direct
+  solve does not converge. Part of the line may rest on a seabed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, root
+
+from ..case import Case
+from .equations import CableEquations
+from .errors import NoEquilibriumError, SlackCableError, StaticsError
+from .profile import GroundedPiece, PiecewiseProfile
+
+__all__ = ["Shot", "solve_tethered", "solve_towed", "solve_two_point"]
+
+#: Fraction of the length over which the free end's series start replaces the ODE.
+_FREE_END_START = 1e-6
+
+
+@dataclass(frozen=True)
+class Shot:
+    """What a shooting solver found: a dense profile and the iteration record."""
+
+    profile: PiecewiseProfile
+    length_on_seabed: float
+    iterations: int
+    residual: float
+
+
+def cable_equations(case: Case, frame_speed: float = 0.0, mirror: bool = False) -> CableEquations:
+    """The equilibrium ODE of the case's cable in the stream seen from a frame moving at
+    ``frame_speed`` along +x (the tow speed; 0 for anchored cables).
+
+    ``mirror`` reflects x (for a line solved with its top end to the right of its anchor).
+    """
+    fluid = case.fluid
+    props = case.cable.properties(fluid.density, fluid.gravity)
+    sign = -1.0 if mirror else 1.0
+    if fluid.has_uniform_current:
+        relative = sign * (float(fluid.current_at(0.0)) - frame_speed)
+
+        def stream(z: float) -> float:
+            return relative
+    else:
+        table = fluid.current
+
+        def stream(z: float) -> float:
+            return sign * (float(table.speed_at(z)) - frame_speed)
+
+    return CableEquations(
+        weight=props.weight_in_fluid,
+        compliance=props.compliance,
+        density=fluid.density,
+        diameter=case.cable.diameter,
+        drag=case.cable.drag,
+        stream=stream,
+        uniform=fluid.has_uniform_current,
+    )
+
+
+def _scales(case: Case, eqs: CableEquations, end_force: float = 0.0) -> tuple[float, float]:
+    length = case.cable.length
+    return abs(eqs.weight) * length + end_force + 1.0, length
+
+
+def _stretched_length(case: Case, tension: float) -> float:
+    props = case.cable.properties(case.fluid.density, case.fluid.gravity)
+    return case.cable.length * (1.0 + tension * props.compliance)
+
+
+# --------------------------------------------------------------------------- towed
+def critical_angle(eqs: CableEquations, z: float) -> float:
+    """Angle at which a free end carries no normal load: ``w' cos(phi) = f_n`` (rad).
+
+    Vaz & Patel eq. 13a for the quadratic law: ``sin^2(phi)/cos(phi) = (H/V)^2``.
+    """
+    if eqs.weight <= 0:
+        raise NoEquilibriumError(
+            "a towed cable with a free end needs a positive weight in the fluid "
+            f"(got {eqs.weight:.6g} N/m): a buoyant cable would rise above the towing point"
+        )
+    stream = float(eqs.stream(z))
+    if stream == 0.0:
+        return math.pi / 2
+    # The net normal load is w' > 0 at phi = 0 and -w' at phi = pi, and at pi/2 it has the
+    # sign of the stream: one root on the downstream side.
+    lower, upper = (0.0, math.pi / 2) if stream < 0 else (math.pi / 2, math.pi)
+    return brentq(lambda phi: eqs.normal_balance(z, phi), lower, upper, xtol=1e-15, rtol=1e-15)
+
+
+def _free_end_start(eqs: CableEquations, z: float, length: float):
+    """State a short way up from a free end, from the series ``T ~ T' s``, ``phi ~ phi_c + phi' s``.
+
+    At the free end ``T = 0`` and the normal balance is singular; the regular solution has
+    ``T'(0) = w' sin(phi_c) - f_t`` and ``phi'(0) = N_z sin(phi_c) / (T'(0) - N_phi)``, with
+    ``N(phi, z) = w' cos(phi) - f_n`` (docs/theory/statics.md, section 6.1).
+    """
+    phi_c = critical_angle(eqs, z)
+    f_t, _ = eqs.loads(z, phi_c)
+    tension_rate = eqs.weight * math.sin(phi_c) - f_t
+    if tension_rate <= 0:
+        raise SlackCableError(
+            "the tension would fall going up from the free end: the stream pushes the "
+            "cable down its length faster than its weight pulls it"
+        )
+    step = 1e-7
+    n_phi = (eqs.normal_balance(z, phi_c + step) - eqs.normal_balance(z, phi_c - step)) / (2 * step)
+    dz = 1e-4 * max(length, 1.0)
+    n_z = (eqs.normal_balance(z + dz, phi_c) - eqs.normal_balance(z - dz, phi_c)) / (2 * dz)
+    phi_rate = n_z * math.sin(phi_c) / (tension_rate - n_phi)
+    s0 = _FREE_END_START * length
+    bottom = np.array([0.0, z, 0.0, phi_c])
+    stretch = 1.0  # zero tension at the end
+    start = np.array(
+        [
+            stretch * math.cos(phi_c) * s0,
+            z + stretch * math.sin(phi_c) * s0,
+            tension_rate * s0,
+            phi_c + phi_rate * s0,
+        ]
+    )
+    return s0, bottom, start
+
+
+def _linear_piece(s0: float, bottom: np.ndarray, start: np.ndarray):
+    def piece(s):
+        frac = np.clip(np.asarray(s, float) / s0, 0.0, 1.0)
+        return bottom[:, None] + frac[None, :] * (start - bottom)[:, None]
+
+    return piece
+
+
+def solve_towed(case: Case, speed: float) -> Shot:
+    """A towed cable: top at the towing point moving at ``speed``; free end or body below."""
+    eqs = cable_equations(case, frame_speed=speed)
+    length = case.cable.length
+    rtol = case.statics.rtol
+    top_x, top_z = case.tow.point
+    body = case.body
+    fluid = case.fluid
+
+    def shoot(z_bottom: float, dense: bool):
+        if body is None:
+            s0, bottom, start = _free_end_start(eqs, z_bottom, length)
+            end_force = 0.0
+        else:
+            fx, fz = body.force(fluid.density, fluid.gravity, float(eqs.stream(z_bottom)))
+            end_force = math.hypot(fx, fz)
+            if end_force == 0.0:
+                s0, bottom, start = _free_end_start(eqs, z_bottom, length)
+            else:
+                # The cable holds the body: T t = -F_body at s = 0.
+                s0 = 0.0
+                start = bottom = np.array([0.0, z_bottom, end_force, math.atan2(-fz, -fx)])
+        tension_scale, length_scale = _scales(case, eqs, end_force)
+        trajectory = eqs.integrate(
+            s0, length, start, rtol, tension_scale, length_scale, dense=dense
+        )
+        return s0, bottom, start, trajectory
+
+    iterations = 0
+    if eqs.uniform:
+        z_bottom = 0.0
+    else:
+        span = 1.01 * _stretched_length(case, _scales(case, eqs)[0])
+
+        def mismatch(z_bottom):
+            nonlocal iterations
+            iterations += 1
+            return shoot(z_bottom, dense=False)[3].final[1] - top_z
+
+        z_bottom = _bracketed(mismatch, top_z - span, top_z + span, rtol * length, "towed")
+    s0, bottom, start, trajectory = shoot(z_bottom, dense=True)
+    pieces = [(s0, length, trajectory.solution)]
+    if s0 > 0:
+        pieces.insert(0, (0.0, s0, _linear_piece(s0, bottom, start)))
+    offset = (top_x - trajectory.final[0], 0.0 if not eqs.uniform else top_z - trajectory.final[1])
+    residual = abs(trajectory.final[1] + offset[1] - top_z)
+    return Shot(PiecewiseProfile(pieces, offset=offset), 0.0, iterations, residual)
+
+
+# --------------------------------------------------------------------------- tethered
+def solve_tethered(case: Case) -> Shot:
+    """An anchored cable holding up a body with lift or buoyancy: integrate down from it."""
+    eqs = cable_equations(case)
+    length = case.cable.length
+    rtol = case.statics.rtol
+    anchor_x, anchor_z = case.tether.anchor
+    fluid = case.fluid
+    body = case.body
+
+    def body_state(z_top: float):
+        fx, fz = body.force(fluid.density, fluid.gravity, float(eqs.stream(z_top)))
+        if fz <= 0:
+            raise NoEquilibriumError(
+                f"the tethered body's lift and buoyancy do not exceed its weight at height "
+                f"{z_top:.6g} m (net vertical force {fz:.6g} N): nothing holds the cable up"
+            )
+        # The cable pulls the body towards the anchor: F_body = T t at s = L.
+        return np.array([0.0, z_top, math.hypot(fx, fz), math.atan2(fz, fx)])
+
+    def shoot(z_top: float, dense: bool):
+        top = body_state(z_top)
+        tension_scale, length_scale = _scales(case, eqs, top[2])
+        return eqs.integrate(length, 0.0, top, rtol, tension_scale, length_scale, dense=dense)
+
+    iterations = 0
+    if eqs.uniform:
+        z_top = 0.0
+    else:
+        span = 1.01 * _stretched_length(case, _scales(case, eqs)[0] + 1e3)
+
+        def mismatch(z_top):
+            nonlocal iterations
+            iterations += 1
+            return shoot(z_top, dense=False).final[1] - anchor_z
+
+        z_top = _bracketed(mismatch, anchor_z - span, anchor_z + span, rtol * length, "tethered")
+    trajectory = shoot(z_top, dense=True)
+    offset = (
+        anchor_x - trajectory.final[0],
+        anchor_z - trajectory.final[1] if eqs.uniform else 0.0,
+    )
+    residual = abs(trajectory.final[1] + offset[1] - anchor_z)
+    profile = PiecewiseProfile([(0.0, length, trajectory.solution)], offset=offset)
+    return Shot(profile, 0.0, iterations, residual)
+
+
+def _bracketed(function, lower: float, upper: float, xtol: float, what: str) -> float:
+    try:
+        f_lower, f_upper = function(lower), function(upper)
+    except SlackCableError as error:
+        raise SlackCableError(f"{what} cable in a depth-varying stream: {error}") from None
+    if f_lower * f_upper > 0:
+        raise NoEquilibriumError(
+            f"{what} cable in a depth-varying stream: no height of the free end "
+            "puts the other end where it must be"
+        )
+    return brentq(function, lower, upper, xtol=xtol, rtol=1e-15, maxiter=200)
+
+
+# --------------------------------------------------------------------------- two-point
+def solve_two_point(case: Case, first_guess=None) -> Shot:
+    """A line between a given anchor and fairlead, in a stream, optionally on a seabed.
+
+    Parameters
+    ----------
+    first_guess : CatenarySolution, optional
+        The closed-form catenary of the same line in still water (the starting point).
+    """
+    anchor = np.asarray(case.ends.anchor, float)
+    fairlead = np.asarray(case.ends.fairlead, float)
+    mirror = fairlead[0] < anchor[0]
+    span = abs(fairlead[0] - anchor[0])
+    height = fairlead[1] - anchor[1]
+    length = case.cable.length
+    rtol = case.statics.rtol
+    seabed = case.seabed
+    eqs_full = cable_equations(case, mirror=mirror)
+    weight = eqs_full.weight
+    if seabed is not None and weight <= 0:
+        raise NoEquilibriumError("a line on the seabed needs a positive weight in the fluid")
+    friction = seabed.friction * weight if seabed is not None else 0.0
+
+    if first_guess is not None:
+        h0, v0 = first_guess.horizontal_tension, first_guess.vertical_tension
+        v0 -= weight * first_guess.length_on_seabed
+    else:
+        h0, v0 = abs(weight) * length, 0.5 * weight * length
+    scale = max(math.hypot(h0, v0), abs(weight) * length * 1e-3, 1e-3)
+    guess = np.array([math.log(max(math.hypot(h0, v0), 1e-6 * scale) / scale), math.atan2(v0, h0)])
+
+    def shoot(q, eqs: CableEquations, dense: bool):
+        tension0, phi0 = scale * math.exp(q[0]), q[1]
+        grounded = None
+        s_start = 0.0
+        state = np.array([0.0, anchor[1], tension0, phi0])
+        if seabed is not None and phi0 < 0:
+            grounded_length = -tension0 * math.sin(phi0) / weight
+            touchdown = tension0 * math.cos(phi0)
+            if grounded_length >= length or touchdown <= 0:
+                return None
+            grounded = GroundedPiece(grounded_length, touchdown, friction, eqs.compliance)
+            s_start = grounded_length
+            x_td = float(grounded.stretched_position(np.array([grounded_length]))[0])
+            state = np.array([x_td, anchor[1], touchdown, 0.0])
+        tension_scale = tension0 + abs(weight) * length
+        trajectory = eqs.integrate(
+            s_start, length, state, rtol, tension_scale, length, dense=dense
+        )
+        return grounded, s_start, trajectory
+
+    def residual(q, eqs):
+        try:
+            shot = shoot(q, eqs, dense=False)
+        except SlackCableError:
+            shot = None
+        if shot is None:
+            return np.array([10.0, 10.0])
+        final = shot[2].final
+        return np.array([final[0] - span, final[1] - fairlead[1]]) / length
+
+    tolerance = 100 * rtol
+    iterations = 0
+
+    def solve_at(eqs, start):
+        nonlocal iterations
+        result = root(residual, start, args=(eqs,), method="hybr", options={"xtol": rtol})
+        iterations += int(result.nfev)
+        ok = result.success and np.max(np.abs(result.fun)) < tolerance
+        return ok, result.x
+
+    ok, q = solve_at(eqs_full, guess)
+    if not ok:
+        # Continuation: bring the stream in gradually from still water.
+        q = guess
+        for factor in np.linspace(0.1, 1.0, 10):
+            eqs = _scaled_stream(eqs_full, factor)
+            ok, q = solve_at(eqs, q)
+            if not ok:
+                raise NoEquilibriumError(
+                    f"no equilibrium found for the line in {factor:.0%} of the stream "
+                    "(continuation from still water failed)"
+                )
+    check = residual(q, eqs_full)
+    if np.max(np.abs(check)) >= tolerance:
+        raise StaticsError(f"two-point solve did not converge (mismatch {np.max(np.abs(check)) * length:.3g} m)")
+    grounded, s_start, trajectory = shoot(q, eqs_full, dense=True)
+    pieces = [(s_start, length, trajectory.solution)]
+    if grounded is not None:
+        pieces.insert(0, (0.0, s_start, grounded))
+    if seabed is not None:
+        lowest = float(np.min(trajectory.solution(np.linspace(s_start, length, 201))[1]))
+        if lowest < anchor[1] - 1e-6 * length:
+            raise NoEquilibriumError(
+                "the line would pass below the seabed in this stream (not modelled)"
+            )
+    profile = PiecewiseProfile(pieces, offset=(anchor[0], 0.0), mirror=mirror)
+    seabed_length = grounded.grounded_length if grounded is not None else 0.0
+    return Shot(profile, seabed_length, iterations, float(np.max(np.abs(check)) * length))
+
+
+def _scaled_stream(eqs: CableEquations, factor: float) -> CableEquations:
+    from dataclasses import replace
+
+    base = eqs.stream
+    return replace(eqs, stream=lambda z: factor * base(z))
