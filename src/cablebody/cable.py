@@ -54,9 +54,7 @@ class Cable(BaseModel):
         if self.mass_per_length is None and self.weight_in_air is None:
             raise ValueError("give the cable's 'mass_per_length' or its 'weight_in_air'")
         if self.mass_per_length is not None and self.weight_in_air is not None:
-            raise ValueError(
-                "give the cable's 'mass_per_length' or its 'weight_in_air', not both"
-            )
+            raise ValueError("give the cable's 'mass_per_length' or its 'weight_in_air', not both")
         return self
 
     @property

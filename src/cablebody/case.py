@@ -123,7 +123,7 @@ class StaticsSettings(BaseModel):
     model_config = _MODEL
 
     method: str = Field(default="auto", pattern="^(auto|catenary|shooting)$")
-    rtol: float = Field(default=1e-10, gt=0, lt=1e-2)
+    rtol: float = Field(default=1e-11, ge=1e-14, lt=1e-2)
     points: int = Field(default=201, ge=2, le=100_000)
 
 

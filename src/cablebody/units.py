@@ -83,8 +83,10 @@ def to_si(value: Any, dimension: str) -> float:
             number = float(quantity.to("radian").magnitude)
         else:
             try:
-                number = float(quantity.to(unit).magnitude) if unit else float(
-                    quantity.to("dimensionless").magnitude
+                number = (
+                    float(quantity.to(unit).magnitude)
+                    if unit
+                    else float(quantity.to("dimensionless").magnitude)
                 )
             except pint.DimensionalityError:
                 raise UnitError(

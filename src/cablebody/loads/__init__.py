@@ -21,9 +21,7 @@ DRAG_LAWS: dict[str, type[DragLaw]] = {
 }
 
 #: The pydantic type of a case's ``cable.drag``: one of the laws, chosen by ``law``.
-AnyDragLaw = Annotated[
-    NormalTangentialDrag | HoernerDrag | BreslinDrag, Field(discriminator="law")
-]
+AnyDragLaw = Annotated[NormalTangentialDrag | HoernerDrag | BreslinDrag, Field(discriminator="law")]
 
 __all__ = [
     "DRAG_LAWS",

@@ -55,8 +55,7 @@ class BreslinDrag(DragLaw):
         inv = 1.0 / (speed + (speed == 0))
         dfn_dvt = k * (self.a * v_n * v_t * inv - self.b * v_n**3 * v_t * inv**3)
         dfn_dvn = k * (
-            self.a * (speed + v_n * v_n * inv)
-            + self.b * (3 * v_n * v_n * inv - v_n**4 * inv**3)
+            self.a * (speed + v_n * v_n * inv) + self.b * (3 * v_n * v_n * inv - v_n**4 * inv**3)
         )
         return DragJacobian(2 * kt * abs(v_t), 0.0 * v_n, dfn_dvt, dfn_dvn)
 

@@ -127,4 +127,3 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
         residual=shot.residual,
         profile=shot.profile,
     )
-

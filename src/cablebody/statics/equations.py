@@ -69,7 +69,7 @@ class CableEquations:
         return self.weight * math.cos(phi) - self.loads(z, phi)[1]
 
     def rhs(self, s: float, y: np.ndarray) -> np.ndarray:
-        x, z, tension, phi = y
+        _, z, tension, phi = y
         stretch = 1.0 + tension * self.compliance
         f_t, f_n = self.loads(z, phi)
         cos_phi, sin_phi = math.cos(phi), math.sin(phi)

@@ -267,7 +267,6 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
     fairlead = np.asarray(case.ends.fairlead, float)
     mirror = fairlead[0] < anchor[0]
     span = abs(fairlead[0] - anchor[0])
-    height = fairlead[1] - anchor[1]
     length = case.cable.length
     rtol = case.statics.rtol
     seabed = case.seabed
@@ -300,9 +299,7 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
             x_td = float(grounded.stretched_position(np.array([grounded_length]))[0])
             state = np.array([x_td, anchor[1], touchdown, 0.0])
         tension_scale = tension0 + abs(weight) * length
-        trajectory = eqs.integrate(
-            s_start, length, state, rtol, tension_scale, length, dense=dense
-        )
+        trajectory = eqs.integrate(s_start, length, state, rtol, tension_scale, length, dense=dense)
         return grounded, s_start, trajectory
 
     def residual(q, eqs):
@@ -339,7 +336,9 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
                 )
     check = residual(q, eqs_full)
     if np.max(np.abs(check)) >= tolerance:
-        raise StaticsError(f"two-point solve did not converge (mismatch {np.max(np.abs(check)) * length:.3g} m)")
+        raise StaticsError(
+            f"two-point solve did not converge (mismatch {np.max(np.abs(check)) * length:.3g} m)"
+        )
     grounded, s_start, trajectory = shoot(q, eqs_full, dense=True)
     pieces = [(s_start, length, trajectory.solution)]
     if grounded is not None:
