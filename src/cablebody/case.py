@@ -215,7 +215,8 @@ def _suggest(key: str, options) -> str:
 
 def format_validation_error(error: ValidationError, source: str | None = None) -> str:
     """One line naming the field and what was expected (the first problem found)."""
-    problems = error.errors()
+    # A misspelt key also makes the right one "missing": name the misspelling first.
+    problems = sorted(error.errors(), key=lambda e: e["type"] != "extra_forbidden")
     first = problems[0]
     # Drop discriminator tags (e.g. 'normal-tangential') from the location.
     loc = [str(p) for p in first["loc"] if not (isinstance(p, str) and "-" in p)]
@@ -274,6 +275,8 @@ def load_case(path: str | Path) -> Case:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise CaseError(f"{path}: cannot read the case file ({error.strerror})") from None
+    except UnicodeDecodeError:
+        raise CaseError(f"{path}: not a text file (expected a TOML case file, UTF-8)") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
