@@ -115,7 +115,7 @@ def test_moving_stream_needs_a_drag_law(tmp_path):
             'drag = { law = "normal-tangential", normal = 1.649, tangential = 0.0 }\n', ""
         )
     )
-    with pytest.raises(cb.CaseError, match="cable.drag: the fluid moves"):
+    with pytest.raises(cb.CaseError, match=r"cable\.drag: the fluid moves"):
         cb.load_case(path)
 
 

@@ -25,12 +25,15 @@ class GroundedPiece:
     friction_per_length : N/m
         ``mu w'``.
     compliance : 1/N
+    seabed_height : m
+        ``z`` of the seabed.
     """
 
     grounded_length: float
     touchdown_tension: float
     friction_per_length: float
     compliance: float
+    seabed_height: float = 0.0
 
     def tension(self, s: np.ndarray) -> np.ndarray:
         drop = self.friction_per_length * (self.grounded_length - s)
@@ -51,7 +54,8 @@ class GroundedPiece:
     def __call__(self, s: np.ndarray) -> np.ndarray:
         s = np.asarray(s, float)
         zeros = np.zeros_like(s)
-        return np.vstack([self.stretched_position(s), zeros, self.tension(s), zeros])
+        heights = zeros + self.seabed_height
+        return np.vstack([self.stretched_position(s), heights, self.tension(s), zeros])
 
 
 @dataclass(frozen=True)

@@ -294,7 +294,9 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
             touchdown = tension0 * math.cos(phi0)
             if grounded_length >= length or touchdown <= 0:
                 return None
-            grounded = GroundedPiece(grounded_length, touchdown, friction, eqs.compliance)
+            grounded = GroundedPiece(
+                grounded_length, touchdown, friction, eqs.compliance, seabed_height=anchor[1]
+            )
             s_start = grounded_length
             x_td = float(grounded.stretched_position(np.array([grounded_length]))[0])
             state = np.array([x_td, anchor[1], touchdown, 0.0])
