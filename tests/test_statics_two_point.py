@@ -5,12 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import net_force_on_cable
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import cablebody as cb
 from cablebody.statics.errors import StaticsError
+
+from conftest import net_force_on_cable
 
 DRAG = {"law": "normal-tangential", "normal": 1.2, "tangential": 0.01}
 
