@@ -212,3 +212,52 @@ def test_extensible_towed_cable_tends_to_the_inextensible_one(vaz_patel):
         assert np.max(np.abs(net_force_on_cable(r1))) < 1e-9 * r1.top_tension
         changes.append(r1.top_tension - r0.top_tension)
     assert changes[0] / changes[1] == pytest.approx(2.0, rel=1e-2)
+
+
+@pytest.mark.parametrize("n", [1, 3, 8])
+def test_segments_of_a_straight_cable(vaz_patel, n):
+    """Straight cable, linear tension: each segment's mean angle is theta, its mean tension
+    the tension at its middle, its gradient w' sin(theta) (closed form, 1e-9)."""
+    data = vaz_patel["cables"]["LA"]
+    result = cb.statics(towed_case(data, 0.463))
+    segments = result.segments(n)
+    theta, rate = result.top_angle, data["weight_in_sea_N_m"] * math.sin(result.top_angle)
+    assert len(segments) == n
+    assert segments.length == pytest.approx(np.full(n, data["length_m"] / n))
+    assert segments.mean_angle == pytest.approx(np.full(n, theta), rel=1e-9)
+    middle = segments.start + segments.length / 2
+    assert segments.mean_tension == pytest.approx(rate * middle, rel=1e-9)
+    assert segments.tension_gradient == pytest.approx(np.full(n, rate), rel=1e-9)
+
+
+def test_segments_of_a_curved_cable_converge_to_its_integrals():
+    """A catenary-shaped towed cable (body, no cable drag): the segments' mean tension
+    and angle are the arc-length integrals of the closed form (1e-9)."""
+    w, length, drag_force, weight = 20.0, 400.0, 3000.0, 5000.0
+    case = cb.Case.model_validate(
+        {
+            "fluid": {"density": 1025.0},
+            "cable": {
+                "length": length,
+                "diameter": 0.03,
+                "weight_in_air": 30.0,
+                "weight_in_water": w,
+                "drag": {"law": "normal-tangential", "normal": 0.0},
+            },
+            "body": {"weight": weight, "drag": drag_force},
+            "tow": {"speed": 2.0},
+        }
+    )
+    segments = cb.statics(case).segments(4)
+    from scipy.integrate import quad
+
+    def tension(s):
+        return math.hypot(drag_force, weight + w * s)
+
+    def angle(s):
+        return math.atan2(weight + w * s, drag_force)
+
+    for k in range(4):
+        a, b = segments.start[k], segments.start[k] + segments.length[k]
+        assert segments.mean_tension[k] == pytest.approx(quad(tension, a, b)[0] / (b - a), rel=1e-9)
+        assert segments.mean_angle[k] == pytest.approx(quad(angle, a, b)[0] / (b - a), rel=1e-9)
