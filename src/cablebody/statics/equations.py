@@ -8,7 +8,8 @@ section 3): with the effective tension ``T`` and the weight in the fluid ``w'``,
     dx/ds      = (1 + T/EA) cos(phi)
     dz/ds      = (1 + T/EA) sin(phi)
 
-(Breslin 1974 eqs A8-A9 and A3-A5 at rest; Vaz & Patel 1995 eqs 7a-7b with no motion).
+(Breslin 1974 eqs A8-A9 and A3-A5 at rest, rewritten with the effective tension as at the
+end of his Appendix A; Vaz & Patel 1995 eqs 7a-7b with no motion).
 The loads ``(f_t, f_n)`` come from the case's drag law for the relative stream ``W(z)``
 resolved on the tangent and normal: ``v_t = W cos(phi)``, ``v_n = -W sin(phi)``. The drag acts
 on the stretched length, the weight on the unstretched length.

@@ -64,7 +64,7 @@ class StaticsResult:
     Conventions (docs/theory/statics.md): x horizontal, z up; arc length ``s`` (unstretched)
     runs from the bottom end (free end, towed body or anchor) to the top end (towing point,
     tethered body or fairlead); ``angle`` is that of the tangent, pointing from bottom to top,
-    from the +x axis; ``tension`` is the effective tension (docs/theory/statics.md section 2).
+    from the +x axis; ``tension`` is the effective tension (docs/theory/statics.md section 3).
 
     Attributes
     ----------

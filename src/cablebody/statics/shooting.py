@@ -107,11 +107,13 @@ def _free_end_start(eqs: CableEquations, z: float, length: float):
     """State a short way up from a free end, from the series ``T ~ T' s``, ``phi ~ phi_c + phi' s``.
 
     At the free end ``T = 0`` and the normal balance is singular; the regular solution has
-    ``T'(0) = w' sin(phi_c) - f_t`` and ``phi'(0) = N_z sin(phi_c) / (T'(0) - N_phi)``, with
-    ``N(phi, z) = w' cos(phi) - f_n`` (docs/theory/statics.md, section 6.1).
+    ``T'(0) = w' sin(phi_c) - f_t`` and
+    ``phi'(0) = (N_z sin(phi_c) - T'(0) f_n / EA) / (T'(0) - N_phi)``, with
+    ``N(phi, z) = w' cos(phi) - f_n`` (docs/theory/statics.md, section 6.1); the ``1/EA``
+    term is the drag on the stretch, which bows an elastic towed cable.
     """
     phi_c = critical_angle(eqs, z)
-    f_t, _ = eqs.loads(z, phi_c)
+    f_t, f_n = eqs.loads(z, phi_c)
     tension_rate = eqs.weight * math.sin(phi_c) - f_t
     if tension_rate <= 0:
         raise SlackCableError(
@@ -122,7 +124,9 @@ def _free_end_start(eqs: CableEquations, z: float, length: float):
     n_phi = (eqs.normal_balance(z, phi_c + step) - eqs.normal_balance(z, phi_c - step)) / (2 * step)
     dz = 1e-4 * max(length, 1.0)
     n_z = (eqs.normal_balance(z + dz, phi_c) - eqs.normal_balance(z - dz, phi_c)) / (2 * dz)
-    phi_rate = n_z * math.sin(phi_c) / (tension_rate - n_phi)
+    phi_rate = (n_z * math.sin(phi_c) - tension_rate * f_n * eqs.compliance) / (
+        tension_rate - n_phi
+    )
     s0 = _FREE_END_START * length
     bottom = np.array([0.0, z, 0.0, phi_c])
     stretch = 1.0  # zero tension at the end
