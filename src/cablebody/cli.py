@@ -1,0 +1,35 @@
+"""The ``cablebody`` command line: one thin command per analysis, assembled here.
+
+Each command lives in :mod:`cablebody.commands` (parse, call a verb, print). Adding one is
+an import and a registration line below.
+"""
+
+from __future__ import annotations
+
+import typer
+
+from .commands import demo, statics
+from .commands.common import EXIT_CODES_HELP
+
+__all__ = ["app", "main"]
+
+app = typer.Typer(
+    name="cablebody",
+    help=(
+        "Cables in a fluid stream and the bodies they tow, tether or moor. "
+        'Case files are TOML; quantities may carry units ("300 m", "2.5 knot").'
+    ),
+    epilog=EXIT_CODES_HELP,
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_show_locals=False,
+    rich_markup_mode="markdown",
+)
+
+app.command("statics", epilog=EXIT_CODES_HELP)(statics.command)
+app.command("demo", epilog=EXIT_CODES_HELP)(demo.command)
+
+
+def main() -> None:
+    """Entry point of the ``cablebody`` console script."""
+    app()

@@ -1,0 +1,1 @@
+"""Plots of cablebody results, one module per analysis (imports matplotlib when used)."""
