@@ -22,7 +22,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import OdeSolution, solve_ivp
 
 from ..loads import DragLaw
 from .errors import SlackCableError, StaticsError
@@ -48,6 +48,9 @@ class CableEquations:
         ``stream(z)``: velocity of the fluid relative to the cable's frame along +x, m/s.
     uniform : bool
         True when ``stream`` does not depend on ``z``.
+    levels : tuple of float
+        Heights where the stream's shear jumps (its table's levels), m: the integration
+        restarts there.
     """
 
     weight: float
@@ -57,6 +60,7 @@ class CableEquations:
     drag: DragLaw | None
     stream: Callable[[float], float]
     uniform: bool
+    levels: tuple[float, ...] = ()
 
     def loads(self, z: float, phi: float) -> tuple[float, float]:
         """Fluid load per unit stretched length ``(f_t, f_n)`` on an element at rest, N/m."""
@@ -111,28 +115,63 @@ class CableEquations:
 
         slack.terminal = True
         slack.direction = -1
-        solution = solve_ivp(
-            self.rhs,
-            (start, end),
-            np.asarray(y0, float),
-            method="DOP853",
-            rtol=rtol,
-            atol=atol,
-            dense_output=dense,
-            events=slack,
-        )
-        if solution.status == 1:
-            where = float(solution.t_events[0][0])
-            raise SlackCableError(
-                f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
-                "the cable would be slack (in compression) there"
+        crossings = [_level_crossing(level) for level in self.levels]
+        pieces, steps = [], 0
+        s_now, y_now = start, np.asarray(y0, float)
+        skip = None  # the level just crossed: its event would fire again at the restart
+        while True:
+            events = [slack] + [c for c in crossings if c is not skip]
+            solution = solve_ivp(
+                self.rhs,
+                (s_now, end),
+                y_now,
+                method="DOP853",
+                rtol=rtol,
+                atol=atol,
+                dense_output=dense,
+                events=events,
             )
-        if solution.status != 0:
-            raise StaticsError(f"the integration of the cable equations failed: {solution.message}")
+            steps += len(solution.t) - 1
+            if solution.status not in (0, 1):
+                raise StaticsError(
+                    f"the integration of the cable equations failed: {solution.message}"
+                )
+            if dense:
+                pieces.append(solution.sol)
+            if solution.status == 0:
+                break
+            if solution.t_events[0].size:
+                where = float(solution.t_events[0][0])
+                raise SlackCableError(
+                    f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
+                    "the cable would be slack (in compression) there"
+                )
+            # The stream's shear jumps at a level of its table: restart the integrator
+            # there, so that no step straddles the kink (its error estimate would not see it).
+            fired = next(i for i, t in enumerate(solution.t_events[1:]) if t.size)
+            skip = events[1 + fired]
+            s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
         final = solution.y[:, -1]
         if not np.all(np.isfinite(final)):
             raise StaticsError("the integration of the cable equations gave non-finite values")
-        return Trajectory(final=final, solution=solution.sol, steps=len(solution.t) - 1)
+        return Trajectory(final=final, solution=_joined(pieces) if dense else None, steps=steps)
+
+
+def _level_crossing(level: float):
+    def crossing(s, y):
+        return y[1] - level
+
+    crossing.terminal = True
+    return crossing
+
+
+def _joined(pieces: list[OdeSolution]) -> OdeSolution:
+    """One dense solution from consecutive ones (integrated in the same direction)."""
+    if len(pieces) == 1:
+        return pieces[0]
+    ts = np.concatenate([pieces[0].ts] + [p.ts[1:] for p in pieces[1:]])
+    interpolants = [interpolant for p in pieces for interpolant in p.interpolants]
+    return OdeSolution(ts, interpolants)
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ One solver per configuration (docs/theory/statics.md, section 6):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq, root
@@ -70,6 +70,7 @@ def cable_equations(case: Case, frame_speed: float = 0.0, mirror: bool = False) 
         drag=case.cable.drag,
         stream=stream,
         uniform=fluid.has_uniform_current,
+        levels=() if fluid.has_uniform_current else tuple(float(z) for z in fluid.current.levels),
     )
 
 
@@ -361,7 +362,5 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
 
 
 def _scaled_stream(eqs: CableEquations, factor: float) -> CableEquations:
-    from dataclasses import replace
-
     base = eqs.stream
     return replace(eqs, stream=lambda z: factor * base(z))
