@@ -10,12 +10,12 @@ The public verbs follow one pattern: a :class:`Case` in, a result object out.
 
 from importlib.metadata import PackageNotFoundError, version
 
+from . import statics  # the package is callable: cb.statics(case) (see statics/__init__.py)
 from .bodies import Body
 from .cable import Cable
 from .case import Case, CaseError, Configuration, load_case
 from .environment import CurrentProfile, Fluid
 from .statics import StaticsError, StaticsResult
-from .statics import statics as statics  # the verb; the subpackage stays importable by path
 
 try:
     __version__ = version("cablebody")

@@ -1,12 +1,17 @@
 """Statics: the equilibrium shape and tension of a cable in a stream.
 
 The public verb is :func:`statics`; it picks the solver for the case's configuration and
-returns a :class:`StaticsResult`.
+returns a :class:`StaticsResult`. ``cablebody.statics`` is this package made callable, so
+that ``cb.statics(case)`` is the verb while ``import cablebody.statics.catenary`` and
+``cb.statics.StaticsResult`` keep working (a function of the same name would hide the
+package).
 """
 
 from __future__ import annotations
 
 import math
+import sys
+import types
 
 import numpy as np
 
@@ -127,3 +132,13 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
         residual=shot.residual,
         profile=shot.profile,
     )
+
+
+class _CallableModule(types.ModuleType):
+    """This package, callable as the verb :func:`statics`."""
+
+    def __call__(self, case: Case) -> StaticsResult:
+        return statics(case)
+
+
+sys.modules[__name__].__class__ = _CallableModule

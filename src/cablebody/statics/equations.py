@@ -118,7 +118,15 @@ class CableEquations:
         crossings = [_level_crossing(level) for level in self.levels]
         pieces, steps = [], 0
         s_now, y_now = start, np.asarray(y0, float)
-        skip = None  # the level just crossed: its event would fire again at the restart
+        # The level just crossed (or started on) would fire again at once: skip it.
+        skip = next(
+            (
+                c
+                for c, level in zip(crossings, self.levels, strict=True)
+                if abs(y_now[1] - level) <= atol[1]
+            ),
+            None,
+        )
         while True:
             events = [slack] + [c for c in crossings if c is not skip]
             solution = solve_ivp(
@@ -136,7 +144,7 @@ class CableEquations:
                 raise StaticsError(
                     f"the integration of the cable equations failed: {solution.message}"
                 )
-            if dense:
+            if dense and solution.t[-1] != solution.t[0]:
                 pieces.append(solution.sol)
             if solution.status == 0:
                 break
