@@ -15,11 +15,17 @@ import time
 import cablebody as cb
 
 CASE = {
-    "fluid": {"density": 1025.0, "current": {"depth": [0.0, 50.0, 150.0, 300.0],
-                                             "speed": [0.6, 0.3, 0.1, 0.0]}},
-    "cable": {"length": 300.0, "diameter": 0.0332, "weight_in_air": 26.49,
-              "weight_in_water": 17.76,
-              "drag": {"law": "normal-tangential", "normal": 1.649, "tangential": 0.005}},
+    "fluid": {
+        "density": 1025.0,
+        "current": {"depth": [0.0, 50.0, 150.0, 300.0], "speed": [0.6, 0.3, 0.1, 0.0]},
+    },
+    "cable": {
+        "length": 300.0,
+        "diameter": 0.0332,
+        "weight_in_air": 26.49,
+        "weight_in_water": 17.76,
+        "drag": {"law": "normal-tangential", "normal": 1.649, "tangential": 0.005},
+    },
     "body": {"mass": 500.0, "volume": 0.2, "drag_coefficient": 0.9, "reference_area": 0.4},
     "tow": {"speed": 1.235},
 }

@@ -103,6 +103,35 @@ def main() -> None:
     print("(times: min/median per solve; ratio: MoorPy median / cablebody median;")
     print(" force diff: max |F_cablebody - F_MoorPy(Tol 1e-9)| / fairlead tension)")
     print(f"MoorPy (Tol 1e-6) is {min(ratios):.1f}-{max(ratios):.1f} times slower per solve")
+    end_to_end()
+
+
+def end_to_end() -> None:
+    """The whole public path, ``cb.statics(case)`` on a validated case: the solve plus the
+    result (201 points along the line), against MoorPy's catenary for the same line."""
+    import cablebody as cb
+    from moorpy.Catenary import catenary
+
+    case = cb.Case.model_validate(
+        {
+            "fluid": {"density": 1025.0, "gravity": 9.81},
+            "cable": {
+                "length": 250.0,
+                "diameter": 0.1,
+                "mass_per_length": 30.0,
+                "axial_stiffness": 1e9,
+            },
+            "ends": {"anchor": [-200.0, -80.0], "fairlead": [0.0, -2.0]},
+            "seabed": {"friction": 0.5},
+        }
+    )
+    weight = case.cable.properties(1025.0, 9.81).weight_in_fluid
+    ours = per_solve(lambda: cb.statics(case))
+    theirs = per_solve(lambda: catenary(200.0, 78.0, 250.0, 1e9, weight, CB=0.5, Tol=1e-6))
+    print(
+        f"end to end, cb.statics(case) on the issue's mooring: {ours[1] * 1e6:.0f} us "
+        f"(median) vs MoorPy catenary {theirs[1] * 1e6:.0f} us: ratio {theirs[1] / ours[1]:.1f}"
+    )
 
 
 if __name__ == "__main__":
