@@ -109,8 +109,9 @@ def main() -> None:
 def end_to_end() -> None:
     """The whole public path, ``cb.statics(case)`` on a validated case: the solve plus the
     result (201 points along the line), against MoorPy's catenary for the same line."""
-    import cablebody as cb
     from moorpy.Catenary import catenary
+
+    import cablebody as cb
 
     case = cb.Case.model_validate(
         {
