@@ -131,11 +131,9 @@ def test_free_end_is_at_the_critical_angle(vaz_patel, drag, current):
     assert 0 < result.top_angle < math.pi / 2
 
 
-def test_towed_body_without_cable_drag_is_a_catenary():
-    """No drag on the cable, a body with drag D and weight W below: the cable is a
-    catenary with horizontal tension D and vertical tension W + w' s (closed form, 1e-9)."""
-    w_wet, length, drag_force, body_weight = 20.0, 400.0, 3000.0, 5000.0
-    case = cb.Case.model_validate(
+def body_on_dragless_cable(w_wet, length, drag_force, body_weight) -> cb.Case:
+    """A towed body (weight, fixed drag) on a cable without drag: a catenary."""
+    return cb.Case.model_validate(
         {
             "fluid": {"density": 1025.0},
             "cable": {
@@ -149,6 +147,13 @@ def test_towed_body_without_cable_drag_is_a_catenary():
             "tow": {"speed": 2.0},
         }
     )
+
+
+def test_towed_body_without_cable_drag_is_a_catenary():
+    """No drag on the cable, a body with drag D and weight W below: the cable is a
+    catenary with horizontal tension D and vertical tension W + w' s (closed form, 1e-9)."""
+    w_wet, length, drag_force, body_weight = 20.0, 400.0, 3000.0, 5000.0
+    case = body_on_dragless_cable(w_wet, length, drag_force, body_weight)
     result = cb.statics(case)
     horizontal = result.tension * np.cos(result.angle)
     vertical = result.tension * np.sin(result.angle)
@@ -234,20 +239,7 @@ def test_segments_of_a_curved_cable_converge_to_its_integrals():
     """A catenary-shaped towed cable (body, no cable drag): the segments' mean tension
     and angle are the arc-length integrals of the closed form (1e-9)."""
     w, length, drag_force, weight = 20.0, 400.0, 3000.0, 5000.0
-    case = cb.Case.model_validate(
-        {
-            "fluid": {"density": 1025.0},
-            "cable": {
-                "length": length,
-                "diameter": 0.03,
-                "weight_in_air": 30.0,
-                "weight_in_water": w,
-                "drag": {"law": "normal-tangential", "normal": 0.0},
-            },
-            "body": {"weight": weight, "drag": drag_force},
-            "tow": {"speed": 2.0},
-        }
-    )
+    case = body_on_dragless_cable(w, length, drag_force, weight)
     segments = cb.statics(case).segments(4)
     from scipy.integrate import quad
 
