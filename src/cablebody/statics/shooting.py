@@ -189,7 +189,9 @@ def solve_towed(case: Case, speed: float) -> Shot:
             iterations += 1
             return shoot(z_bottom, dense=False)[3].final[1] - top_z
 
-        z_bottom = _bracketed(mismatch, top_z - span, top_z + span, rtol * length, "towed")
+        z_bottom = _solve_height(
+            mismatch, top_z, top_z - span, top_z + span, rtol * length, "towed"
+        )
     s0, bottom, start, trajectory = shoot(z_bottom, dense=True)
     pieces = [(s0, length, trajectory.solution)]
     if s0 > 0:
@@ -235,7 +237,9 @@ def solve_tethered(case: Case) -> Shot:
             iterations += 1
             return shoot(z_top, dense=False).final[1] - anchor_z
 
-        z_top = _bracketed(mismatch, anchor_z - span, anchor_z + span, rtol * length, "tethered")
+        z_top = _solve_height(
+            mismatch, anchor_z, anchor_z - span, anchor_z + span, rtol * length, "tethered"
+        )
     trajectory = shoot(z_top, dense=True)
     offset = (
         anchor_x - trajectory.final[0],
@@ -244,6 +248,32 @@ def solve_tethered(case: Case) -> Shot:
     residual = abs(trajectory.final[1] + offset[1] - anchor_z)
     profile = PiecewiseProfile([(0.0, length, trajectory.solution)], offset=offset)
     return Shot(profile, 0.0, iterations, residual)
+
+
+def _solve_height(function, start, lower, upper, xtol, what) -> float:
+    """The height ``z`` of the integration's starting end that puts the other end where it
+    must be: ``function(z) = 0``.
+
+    ``function`` is the other end's height error, ``z +- rise(z) - target``, whose slope is
+    close to 1 (the rise of the cable changes little with where it starts): a secant
+    iteration from the slope 1 converges in a few integrations. If it does not, a bracketed
+    solve on ``[lower, upper]`` (which contains every possible height) decides.
+    """
+    try:
+        z, f, slope = start, function(start), 1.0
+        for _ in range(12):
+            if abs(f) <= xtol:
+                return z
+            z_next = min(max(z - f / slope, lower), upper)
+            f_next = function(z_next)
+            if z_next != z and f_next != f:
+                slope = (f_next - f) / (z_next - z)
+            if not slope > 0:  # a non-monotone stretch: let the bracket decide
+                break
+            z, f = z_next, f_next
+    except SlackCableError:
+        pass  # a trial height made the cable slack; the bracketed solve will say so
+    return _bracketed(function, lower, upper, xtol, what)
 
 
 def _bracketed(function, lower: float, upper: float, xtol: float, what: str) -> float:
