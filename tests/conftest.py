@@ -32,7 +32,7 @@ def net_force_on_cable(result) -> np.ndarray:
     case = result.case
     fluid = case.fluid
     props = case.cable.properties(fluid.density, fluid.gravity)
-    frame = case.tow.speed if case.tow is not None else 0.0
+    frame = case.tow.initial_speed if case.tow is not None else 0.0
     drag = case.cable.drag
 
     def load(s, component):
@@ -92,3 +92,15 @@ def net_force_on_cable(result) -> np.ndarray:
             [np.cos(result.bottom_angle), np.sin(result.bottom_angle)]
         )
     return integrated + top + bottom
+
+
+def load_scale(result) -> float:
+    """The size of the forces the cable balances, N: its end tensions and its weight.
+
+    A force-balance residual is relative to this (a light cable carrying a heavy drag, or a
+    grounded line, can have a top tension far below the loads it balances)."""
+    case = result.case
+    props = case.cable.properties(case.fluid.density, case.fluid.gravity)
+    return max(
+        result.top_tension, result.bottom_tension, abs(props.weight_in_fluid) * case.cable.length
+    )

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 import cablebody as cb
 from cablebody.statics.errors import StaticsError
 
-from conftest import net_force_on_cable
+from conftest import load_scale, net_force_on_cable
 
 LAWS = st.sampled_from(
     [
@@ -29,8 +29,7 @@ def _check(result, case, end):
     assert (result.x[end], result.z[end]) == pytest.approx(
         tuple(case.tow.point if case.tow else case.tether.anchor), abs=1e-8 * case.cable.length
     )
-    scale = max(result.top_tension, 1e-6)
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * scale
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)
 
 
 @PROPERTY

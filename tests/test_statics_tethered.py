@@ -10,7 +10,7 @@ import pytest
 import cablebody as cb
 from cablebody.statics.errors import SlackCableError
 
-from conftest import net_force_on_cable
+from conftest import load_scale, net_force_on_cable
 
 
 def tethered_case(body: dict, fluid: dict | None = None, drag=None, **cable) -> cb.Case:
@@ -69,7 +69,7 @@ def test_kite_with_line_drag_is_balanced(wind):
         kite, {"density": 1.225, "current": wind}, drag={"law": "hoerner", "C_a0": 0.035, "K": 1.15}
     )
     result = cb.statics(case)
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * result.top_tension
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * load_scale(result)
     assert (result.x[0], result.z[0]) == pytest.approx((10.0, 5.0), abs=1e-8)
     # The line sags under its weight: steeper at the kite than at the anchor.
     assert 0 < result.bottom_angle < result.top_angle < math.pi / 2

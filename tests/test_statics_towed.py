@@ -9,7 +9,7 @@ import pytest
 
 import cablebody as cb
 
-from conftest import net_force_on_cable
+from conftest import load_scale, net_force_on_cable
 
 
 def towed_case(cable: dict, speed: float, drag: dict | None = None, **extra) -> cb.Case:
@@ -188,7 +188,7 @@ def test_towed_force_balance(vaz_patel, fluid, body):
         extra["body"] = body
     case = towed_case(vaz_patel["cables"]["HA"], 1.0, **extra)
     result = cb.statics(case)
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * result.top_tension
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * load_scale(result)
     assert result.z[-1] == pytest.approx(0.0, abs=1e-9 * case.cable.length)
     assert result.x[-1] == pytest.approx(0.0, abs=1e-9 * case.cable.length)
 
@@ -214,7 +214,7 @@ def test_extensible_towed_cable_tends_to_the_inextensible_one(vaz_patel):
     for ea in (2e6, 4e6):
         elastic = stiff.replace({"cable.axial_stiffness": ea})
         r1 = cb.statics(elastic)
-        assert np.max(np.abs(net_force_on_cable(r1))) < 1e-9 * r1.top_tension
+        assert np.max(np.abs(net_force_on_cable(r1))) < 1e-9 * load_scale(r1)
         changes.append(r1.top_tension - r0.top_tension)
     assert changes[0] / changes[1] == pytest.approx(2.0, rel=1e-2)
 

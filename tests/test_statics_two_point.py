@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 import cablebody as cb
 from cablebody.statics.errors import StaticsError
 
-from conftest import net_force_on_cable
+from conftest import load_scale, net_force_on_cable
 
 DRAG = {"law": "normal-tangential", "normal": 1.2, "tangential": 0.01}
 
@@ -82,7 +82,7 @@ def test_line_in_current_is_balanced_and_meets_its_ends(name, current):
     result = cb.statics(case)
     assert (result.x[0], result.z[0]) == pytest.approx(tuple(case.ends.anchor), abs=1e-9 * 250)
     assert (result.x[-1], result.z[-1]) == pytest.approx(tuple(case.ends.fairlead), abs=1e-9 * 250)
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * result.top_tension
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * load_scale(result)
 
 
 def test_mirror_symmetry_with_current():
@@ -114,7 +114,7 @@ def test_depth_profile_current():
         current={"depth": [0.0, 40.0, 80.0], "speed": [1.0, 0.4, 0.0]},
     )
     result = cb.statics(case)
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * result.top_tension
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * load_scale(result)
     assert result.length_on_seabed > 0
 
 
@@ -161,4 +161,4 @@ def test_property_every_answer_is_an_equilibrium(span, height, slack, current, s
         return
     assert (result.x[-1], result.z[-1]) == pytest.approx((0.0, -5.0), abs=1e-8 * length)
     assert np.min(result.tension) >= 0
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * max(result.top_tension, 1.0)
+    assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)

@@ -133,7 +133,7 @@ class CableEquations:
                 self.rhs,
                 (s_now, end),
                 y_now,
-                method="DOP853",
+                method="LSODA",
                 rtol=rtol,
                 atol=atol,
                 dense_output=dense,
