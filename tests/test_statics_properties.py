@@ -159,3 +159,36 @@ def test_answer_is_independent_of_the_tolerance(name):
     for key, value in fine.summary().items():
         if key != "configuration":
             assert coarse.summary()[key] == pytest.approx(value, rel=1e-6, abs=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("length", "diameter", "wet_fraction", "speed", "current"),
+    [
+        # Stiff near the free end (light line, strong stream): explicit steps collapse.
+        (2309.7457753743556, 0.005, 0.46564769637231096, 4.236386942136998, -0.6458568270903653),
+        # LSODA alone crawls here (stiff/non-stiff switching); the explicit method does not.
+        (10.0, 0.005, 0.5, 0.5, 0.5),
+    ],
+    ids=["stiff-free-end", "lsoda-crawl"],
+)
+def test_hard_towed_cases_found_by_hypothesis(length, diameter, wet_fraction, speed, current):
+    """Regression: sheared-stream tows that once made the integration run away. They must
+    give a balanced equilibrium (or a StaticsError), never hang."""
+    mass = 1025.0 * np.pi * diameter**2 / 4 / (1 - wet_fraction)
+    fluid = {
+        "density": 1025.0,
+        "current": {"depth": [0.0, length / 3, length], "speed": [current, 0.0, -current]},
+    }
+    case = cb.Case.model_validate(
+        {
+            "fluid": fluid,
+            "cable": {
+                "length": length,
+                "diameter": diameter,
+                "mass_per_length": mass,
+                "drag": {"law": "breslin", "normal": 1.2},
+            },
+            "tow": {"speed": speed},
+        }
+    )
+    _check(cb.statics(case), case, -1)

@@ -25,9 +25,13 @@ import numpy as np
 from scipy.integrate import OdeSolution, solve_ivp
 
 from ..loads import DragLaw
-from .errors import SlackCableError, StaticsError
+from .errors import NoEquilibriumError, SlackCableError, StaticsError
 
 __all__ = ["CableEquations", "Trajectory"]
+
+#: The integrators tried in turn, each with its budget of right-hand-side evaluations (a
+#: regular cable needs a few hundred to a few thousand).
+_METHODS = (("DOP853", 20_000), ("LSODA", 50_000), ("Radau", 50_000))
 
 
 @dataclass(frozen=True)
@@ -99,7 +103,11 @@ class CableEquations:
     ) -> Trajectory:
         """Integrate from arc length ``start`` to ``end`` (either direction).
 
-        Stops with :class:`SlackCableError` if the tension reaches zero on the way.
+        Stops with :class:`SlackCableError` if the tension reaches zero on the way, with
+        :class:`NoEquilibriumError` if the cable would wind into a loop, and with
+        :class:`StaticsError` if no integrator of :data:`_METHODS` finishes within its
+        budget (a tension close to zero makes the equations singular): never an endless
+        solve.
 
         Parameters
         ----------
@@ -115,6 +123,13 @@ class CableEquations:
 
         slack.terminal = True
         slack.direction = -1
+        phi_start = float(y0[3])
+
+        def loop(s, y):
+            return abs(y[3] - phi_start) - 2 * math.pi
+
+        loop.terminal = True
+
         crossings = [_level_crossing(level) for level in self.levels]
         pieces, steps = [], 0
         s_now, y_now = start, np.asarray(y0, float)
@@ -128,16 +143,9 @@ class CableEquations:
             None,
         )
         while True:
-            events = [slack] + [c for c in crossings if c is not skip]
-            solution = solve_ivp(
-                self.rhs,
-                (s_now, end),
-                y_now,
-                method="LSODA",
-                rtol=rtol,
-                atol=atol,
-                dense_output=dense,
-                events=events,
+            events = [slack, loop] + [c for c in crossings if c is not skip]
+            solution = _solve_within_budget(
+                self.rhs, (s_now, end), y_now, rtol, atol, dense, events
             )
             steps += len(solution.t) - 1
             if solution.status not in (0, 1):
@@ -154,15 +162,59 @@ class CableEquations:
                     f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
                     "the cable would be slack (in compression) there"
                 )
+            if solution.t_events[1].size:
+                where = float(solution.t_events[1][0])
+                raise NoEquilibriumError(
+                    f"the cable would wind into a loop by s = {where:.6g} m from the bottom "
+                    "end: no equilibrium in this stream"
+                )
             # The stream's shear jumps at a level of its table: restart the integrator
             # there, so that no step straddles the kink (its error estimate would not see it).
-            fired = next(i for i, t in enumerate(solution.t_events[1:]) if t.size)
-            skip = events[1 + fired]
+            fired = next(i for i, t in enumerate(solution.t_events[2:]) if t.size)
+            skip = events[2 + fired]
             s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
         final = solution.y[:, -1]
         if not np.all(np.isfinite(final)):
             raise StaticsError("the integration of the cable equations gave non-finite values")
         return Trajectory(final=final, solution=_joined(pieces) if dense else None, steps=steps)
+
+
+def _solve_within_budget(rhs, span, y_start, rtol, atol, dense, events):
+    """``solve_ivp`` by the methods of :data:`_METHODS` in turn, each within its budget.
+
+    An explicit method first (the usual, non-stiff cable); a light cable near a free end can
+    be stiff, and LSODA, then Radau, take over when it runs out of evaluations.
+    """
+    for method, budget in _METHODS:
+        count = [budget]
+
+        def counted(s, y, count=count):
+            count[0] -= 1
+            if count[0] < 0:
+                raise _BudgetExceeded(s)
+            return rhs(s, y)
+
+        try:
+            return solve_ivp(
+                counted,
+                span,
+                y_start,
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                dense_output=dense,
+                events=events,
+            )
+        except _BudgetExceeded as stop:
+            where = float(stop.args[0])
+    raise StaticsError(
+        f"the cable equations became singular near s = {where:.6g} m (no integrator finished "
+        "within its budget): the tension there is too close to zero for an equilibrium"
+    )
+
+
+class _BudgetExceeded(Exception):
+    """Raised inside the right-hand side to stop a runaway integration."""
 
 
 def _level_crossing(level: float):
