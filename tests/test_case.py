@@ -138,3 +138,13 @@ def test_weight_in_water_derived_from_mass_and_diameter():
     cable = cb.Cable(length="250 m", diameter="0.1 m", mass_per_length="30 kg/m")
     props = cable.properties(1025.0, 9.81)
     assert props.weight_in_fluid == pytest.approx(30 * 9.81 - 1025 * 9.81 * math.pi * 0.01 / 4)
+
+
+@pytest.mark.parametrize("anchor", ['["-200 m"]', '["-200 m", "-80 m", "0 m"]'])
+def test_point_with_wrong_number_of_coordinates(tmp_path, anchor):
+    path = tmp_path / "point.toml"
+    path.write_text(
+        TOWED.split("[tow]")[0] + f'[ends]\nanchor = {anchor}\nfairlead = ["0 m", "-2 m"]\n'
+    )
+    with pytest.raises(cb.CaseError, match=r"ends\.anchor: expected a point \[x, z\]"):
+        cb.load_case(path)

@@ -24,7 +24,9 @@ from cablebody.cli import app
 from conftest import EXAMPLES, net_force_on_cable
 
 EXAMPLE_FILES = sorted(EXAMPLES.glob("*.toml"))
-HOPLAND_FILES = [path for path in EXAMPLE_FILES if path.name.startswith("hopland_")]
+# The stationary Hopland cases (the manoeuvres, hopland_*_{linear,parabolic}.toml, are
+# checked by tests/test_transient_validation.py; here only their statics runs).
+HOPLAND_FILES = [p for p in EXAMPLE_FILES if re.fullmatch(r"hopland_(LA|HA)_[0-9.]+\.toml", p.name)]
 REQUIRED = [
     "hopland_LA_0.463",
     "hopland_LA_1.286",
@@ -85,7 +87,7 @@ def test_end_conditions_hold(solved):
         if case.body is None:  # a free end carries no tension
             assert data["bottom_tension"] == pytest.approx(0.0, abs=1e-9 * data["top_tension"])
         else:  # the cable holds the body against its drag and weight in water
-            stream = float(fluid.current_at(result.z[0])) - case.tow.speed
+            stream = float(fluid.current_at(result.z[0])) - case.tow.initial_speed
             body = np.array(case.body.force(fluid.density, fluid.gravity, stream))
             np.testing.assert_allclose(bottom, -body, rtol=1e-9, atol=1e-9 * np.abs(body).max())
     elif case.tether is not None:  # the body pulls the top end with its lift, drag, buoyancy
@@ -106,7 +108,7 @@ def critical_angle(case: cb.Case) -> float:
     hydrodynamic_constant = math.sqrt(
         2 * props.weight_in_fluid / (case.fluid.density * case.cable.drag.normal * props.diameter)
     )
-    ratio = (hydrodynamic_constant / case.tow.speed) ** 2
+    ratio = (hydrodynamic_constant / case.tow.initial_speed) ** 2
     return math.acos((-ratio + math.sqrt(ratio**2 + 4)) / 2)
 
 

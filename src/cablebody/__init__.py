@@ -10,12 +10,18 @@ The public verbs follow one pattern: a :class:`Case` in, a result object out.
 
 from importlib.metadata import PackageNotFoundError, version
 
-from . import statics  # the package is callable: cb.statics(case) (see statics/__init__.py)
+from . import (
+    stability,  # callable too: cb.stability(case) (see stability/__init__.py)
+    statics,  # the package is callable: cb.statics(case) (see statics/__init__.py)
+)
 from .bodies import Body
 from .cable import Cable
 from .case import Case, CaseError, Configuration, load_case
 from .environment import CurrentProfile, Fluid
+from .frequency import frequency_response as frequency_response  # the verb (Breslin)
+from .stability import StabilityError, StabilityResult, critical_length, root_locus
 from .statics import StaticsError, StaticsResult
+from .transient import simulate as simulate  # the verb (Vaz & Patel)
 
 try:
     __version__ = version("cablebody")
@@ -30,9 +36,15 @@ __all__ = [
     "Configuration",
     "CurrentProfile",
     "Fluid",
+    "StabilityError",
+    "StabilityResult",
     "StaticsError",
     "StaticsResult",
     "__version__",
+    "critical_length",
     "load_case",
+    "root_locus",
+    "simulate",
+    "stability",
     "statics",
 ]

@@ -20,9 +20,15 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .bodies import Body
+from .bodies.buoy import Buoy
 from .cable import Cable
 from .environment import Fluid
-from .units import Length, Speed
+from .loads import DRAG_LAWS
+from .settings.frequency import FrequencySettings
+from .settings.stability import StabilitySettings
+from .transient.profiles import SpeedProfile, TowSpeed, as_profile
+from .transient.settings import SimulationSettings
+from .units import Length
 
 __all__ = [
     "Case",
@@ -59,16 +65,29 @@ class Tow(BaseModel):
 
     Parameters
     ----------
-    speed : m/s
-        Tow speed (over ground).
+    speed : m/s, or a speed profile
+        Tow speed (over ground): a plain speed, or a manoeuvre for the transient, e.g.
+        ``{ profile = "linear", initial = "0.566 m/s", final = "1.235 m/s", start = "60 s",
+        duration = "120 s" }`` (:mod:`cablebody.transient.profiles`). The statics of a
+        manoeuvre is at its ``initial_speed``.
     point : (x, z) in m
         Position of the towing point, (0, 0) unless given (at the free surface).
     """
 
     model_config = _MODEL
 
-    speed: Speed = Field(ge=0)
+    speed: TowSpeed
     point: Point = (0.0, 0.0)
+
+    @property
+    def initial_speed(self) -> float:
+        """Tow speed at ``t = 0`` (the plain speed, or the profile's initial one), m/s."""
+        return self.speed_profile.initial_speed
+
+    @property
+    def speed_profile(self) -> SpeedProfile:
+        """The speed history (a plain speed is a constant profile)."""
+        return as_profile(self.speed)
 
 
 class Tether(BaseModel):
@@ -144,6 +163,10 @@ class Case(BaseModel):
     ends: Ends | None = None
     seabed: Seabed | None = None
     statics: StaticsSettings = StaticsSettings()
+    simulation: SimulationSettings | None = None
+    buoy: Buoy | None = None
+    frequency: FrequencySettings | None = None
+    stability: StabilitySettings = StabilitySettings()
 
     @model_validator(mode="after")
     def _one_configuration(self):
@@ -220,19 +243,24 @@ def format_validation_error(error: ValidationError, source: str | None = None) -
     first = problems[0]
     # Drop discriminator tags (e.g. 'normal-tangential') from the location.
     loc = [str(p) for p in first["loc"] if not (isinstance(p, str) and "-" in p)]
-    loc = [p for p in loc if p not in ("hoerner", "breslin", "function-before[parse(), float]")]
+    loc = [p for p in loc if p not in (*DRAG_LAWS, "function-before[parse(), float]")]
     field = ".".join(loc) if loc else "case"
     kind = first["type"]
-    if kind == "missing":
+    points = ("anchor", "fairlead", "point")
+    if first["loc"] and isinstance(first["loc"][-1], int) and kind == "missing":
+        field = ".".join(loc[:-1])  # a point given with one coordinate
+    if field.rsplit(".", 1)[-1] in points and kind in ("missing", "too_long", "too_short"):
+        message = "expected a point [x, z] of two lengths"
+    elif kind == "missing":
         message = "required field is missing"
     elif kind == "extra_forbidden":
         parent = _model_at(first["loc"][:-1])
         options = parent.model_fields if parent is not None else ()
         message = f"unknown field{_suggest(str(first['loc'][-1]), options)}"
     elif kind == "union_tag_invalid":
-        message = "unknown drag law; expected one of 'normal-tangential', 'hoerner', 'breslin'"
+        message = f"unknown drag law; expected one of {', '.join(map(repr, DRAG_LAWS))}"
     elif kind == "union_tag_not_found":
-        message = "the drag law needs a 'law' key ('normal-tangential', 'hoerner' or 'breslin')"
+        message = f"the drag law needs a 'law' key (one of {', '.join(map(repr, DRAG_LAWS))})"
     else:
         message = first["msg"].removeprefix("Value error, ")
         value = first.get("input")
@@ -250,8 +278,6 @@ def _model_at(loc) -> type[BaseModel] | None:
             return None
         field = model.model_fields.get(str(key))
         if field is None:
-            from .loads import DRAG_LAWS
-
             return DRAG_LAWS.get(str(key))
         annotation = field.annotation
         args = getattr(annotation, "__args__", ())

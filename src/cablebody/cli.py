@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import typer
 
-from .commands import demo, statics
+from .commands import demo, frequency, simulate, stability, statics
 from .commands.common import EXIT_CODES_HELP
 
 __all__ = ["app", "main"]
@@ -28,6 +28,9 @@ app = typer.Typer(
 
 app.command("statics", epilog=EXIT_CODES_HELP)(statics.command)
 app.command("demo", epilog=EXIT_CODES_HELP)(demo.command)
+app.command("frequency", epilog=EXIT_CODES_HELP)(frequency.command)
+app.command("stability", epilog=EXIT_CODES_HELP)(stability.command)
+app.command("simulate", epilog=EXIT_CODES_HELP)(simulate.command)
 
 
 def main() -> None:

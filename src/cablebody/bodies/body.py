@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..units import Area, Force, Mass, Volume
+from .rigid import RigidBody
 
 __all__ = ["Body"]
 
@@ -20,6 +21,12 @@ class Body(BaseModel):
 
     Directions: drag acts along the relative stream; lift acts upwards (+z) when positive
     (a depressor has negative lift).
+
+    ``added_mass`` (kg) is the fluid's added mass of the body, taken equal in every direction
+    of the vertical plane; only the transient uses it (the statics has no accelerations).
+
+    ``rigid`` (``[body.rigid]``): inertia, geometry and stability derivatives, for the
+    stability analysis (:mod:`cablebody.bodies.rigid`).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -33,6 +40,8 @@ class Body(BaseModel):
     drag_coefficient: float | None = Field(default=None, ge=0, allow_inf_nan=False)
     lift_coefficient: float | None = Field(default=None, allow_inf_nan=False)
     reference_area: Area | None = Field(default=None, gt=0)
+    added_mass: Mass | None = Field(default=None, ge=0)
+    rigid: RigidBody | None = None
 
     @model_validator(mode="after")
     def _consistent(self):

@@ -22,6 +22,9 @@ import typer
 from ..case import CaseError
 from ..io.embedded import embedded_case, embedded_case_names
 from .common import EXIT_ANALYSIS_FAILED, EXIT_BAD_INPUT, fail, writing
+from .frequency_demo import frequency_section
+from .stability_demo import stability_section
+from .transient_demo import transient_section
 
 __all__ = [
     "SECTIONS",
@@ -142,7 +145,12 @@ def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
 
 
 #: The demo's sections, in report order. Add an analysis by appending its function.
-SECTIONS: list[Section] = [statics_section]
+SECTIONS: list[Section] = [
+    statics_section,
+    stability_section,
+    frequency_section,
+    transient_section,
+]
 
 
 def run_demo(directory: Path, names: Sequence[str] | None = None) -> list[SectionResult]:

@@ -1,0 +1,85 @@
+"""Stability analysis: all roots in the default region, a critical length, a 50 x 50 map.
+
+Targets (issue 4): all roots of both families in the default region for one case in under
+0.2 s; a critical length in under 1 s; a 50 x 50 stability map in under 60 s on 2 cores.
+DeLaurier's own reference (CR-2021 section 3.4): "less than one minute" of 1971 computer
+time per sampled grid, plus five minutes of hand plotting per root.
+
+Cases: DeLaurier's kite (examples/delaurier_kite.toml, one segment), the same kite on
+100 ft of line (6 segments, a bowed cable with cable modes in the region), and the towed
+body on 200 m of cable (16 segments, 68 roots in its region).
+
+Run: ``.venv/bin/python benchmarks/bench_stability.py [--quick]`` (``--quick`` skips the map).
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import cablebody as cb
+from cablebody.stability import critical_length, stability, stability_map
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
+
+
+def best_of(function, repeat: int) -> tuple[float, float, object]:
+    times, out = [], None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        out = function()
+        times.append(time.perf_counter() - start)
+    return min(times), statistics.median(times), out
+
+
+def main(quick: bool = False) -> None:
+    kite = cb.load_case(EXAMPLES / "delaurier_kite.toml")
+    cases = {
+        "kite, 1.5 ft (1 segment)": (kite, 7),
+        "kite, 100 ft (6 segments)": (kite.replace({"cable.length": "100 ft"}), 5),
+        "towed body, 200 m (16 segments)": (
+            cb.load_case(EXAMPLES / "towed_body_stability.toml"),
+            2,
+        ),
+    }
+    print("All roots of both families in the default region (target < 0.2 s):")
+    print(f"  {'case':34} {'best (s)':>9} {'median (s)':>11} {'roots':>6} {'F evals':>8}")
+    for name, (case, repeat) in cases.items():
+        best, median, result = best_of(lambda c=case: stability(c, modes=False), repeat)
+        roots = len(result.longitudinal) + len(result.lateral)
+        evals = result.longitudinal.evaluations + result.lateral.evaluations
+        complete = result.longitudinal.complete and result.lateral.complete
+        flag = "" if complete else "  INCOMPLETE"
+        print(f"  {name:34} {best:9.3f} {median:11.3f} {roots:6d} {evals:8d}{flag}")
+
+    print("\nCritical length of the kite, lateral (target < 1 s):")
+    best, median, point = best_of(lambda: critical_length(kite, family="lateral"), 5)
+    print(
+        f"  L_cr = {point.value / 0.3048:.4f} ft, {point.frequency_hz:.4f} Hz: "
+        f"best {best:.3f} s, median {median:.3f} s"
+    )
+
+    if quick:
+        return
+    print("\nStability map, 50 x 50, kite: cable length 0.5-3 ft x wind 22-40 ft/s, 2 cores")
+    lengths = list(np.linspace(0.5, 3.0, 50) * 0.3048)
+    winds = list(np.linspace(22.0, 40.0, 50) * 0.3048)
+    start = time.perf_counter()
+    dataset = stability_map(
+        kite, ("cable.length", lengths), ("fluid.current", winds), workers=2, progress=False
+    )
+    elapsed = time.perf_counter() - start
+    stable = dataset["stable_lateral"].values
+    failed = int(np.sum(dataset["error"].values != ""))
+    print(
+        f"  {elapsed:.1f} s (target < 60 s): {stable.mean():.0%} laterally stable, "
+        f"{failed} points failed (marked NaN)"
+    )
+
+
+if __name__ == "__main__":
+    main(quick="--quick" in sys.argv[1:])

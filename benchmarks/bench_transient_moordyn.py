@@ -1,0 +1,282 @@
+"""Transient of a towed cable: cablebody against MoorDyn on Vaz & Patel's HA manoeuvre.
+
+Hopland's heavy armoured cable (300 m, 33.2 mm, 26.49 N/m in air), towed at 0.566 m/s
+until t = 60 s, then accelerated linearly to 1.235 m/s over 120 s; 1200 s simulated. Both
+codes start from their own exact steady tow. What is measured, in one run:
+
+1. a converged reference: cablebody's linked-element model at 32 and 64 elements, Radau
+   at rtol 1e-9, extrapolated in 1/n^2 (Richardson);
+2. cablebody: elements x tolerance x integrator; wall time (best of 3) of ``simulate``
+   (everything: statics seed, equilibrium, integration, outputs) and the largest relative
+   difference of the top-tension history from the reference;
+3. MoorDyn (PyPI ``moordyn``, lumped masses, RK2): segments x axial stiffness at its
+   largest stable step; the same two numbers;
+4. the two codes' histories against each other at a few times;
+5. the cost of one right-hand side of cablebody's model for n = 8 to 1024 elements.
+
+MoorDyn needs an axial stiffness; its largest stable step is about segment length /
+sqrt(EA/m) (shared/PEERS.md), so a softer line runs faster. EA = 1e6 N (0.5 % strain) is
+the softest that keeps its history within 1 % of the inextensible reference; 1e8 N is
+about the real cable's. MoorDyn is started from the steady tow by patching its serialised
+state (positions of the straight line at the critical angle, stretched by T/EA, and the
+ship's velocity at every node); its top tension is the force it returns for the coupled
+towing point, which in the steady tow equals L w' sin(theta) to 1e-5. The ship moves in
+steps of 0.25 s (position exact at each step, the mean velocity within it).
+
+Run: ``.venv/bin/python benchmarks/bench_transient_moordyn.py`` (about two minutes).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import tempfile
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import brentq
+
+import cablebody as cb
+from cablebody.transient import simulate
+from cablebody.transient.model import LinkedElementModel
+
+DENSITY, GRAVITY = 1025.0, 9.81
+LENGTH, DIAMETER, MASS = 300.0, 0.0332, 26.49 / 9.81
+NORMAL_DRAG = 1.649
+V0, VF, START, DURATION, END = 0.566, 1.235, 60.0, 120.0, 1200.0
+OUTPUT = 1.0  # s, the comparison grid
+
+#: The same cable for both codes: MoorDyn derives the weight in water from mass and
+#: diameter, so cablebody does too here (17.785 N/m, against Table 1's measured 17.76).
+CASE = cb.Case.model_validate(
+    {
+        "fluid": {"density": DENSITY, "gravity": GRAVITY},
+        "cable": {
+            "length": LENGTH,
+            "diameter": DIAMETER,
+            "mass_per_length": MASS,
+            "drag": {"law": "normal-tangential", "normal": NORMAL_DRAG},
+        },
+        "tow": {"speed": {"profile": "linear", "initial": V0, "final": VF, "start": START,
+                          "duration": DURATION}},
+        "simulation": {"end_time": END, "output_interval": OUTPUT, "progress": False},
+    }
+)
+PROFILE = CASE.tow.speed
+AREA = math.pi * DIAMETER**2 / 4
+WEIGHT = (MASS - DENSITY * AREA) * GRAVITY
+
+
+def best_of(repeats: int, function):
+    walls, value = [], None
+    for _ in range(repeats):
+        started = time.perf_counter()
+        value = function()
+        walls.append(time.perf_counter() - started)
+    return min(walls), value
+
+
+# ---------------------------------------------------------------------------- cablebody
+def cablebody_history(elements: int, rtol: float, method: str = "auto"):
+    return simulate(CASE, elements=elements, rtol=rtol, method=method).top_tension
+
+
+def reference_history() -> np.ndarray:
+    coarse = cablebody_history(32, 1e-9, "Radau")
+    fine = cablebody_history(64, 1e-9, "Radau")
+    return (4 * fine - coarse) / 3, np.max(np.abs(fine / coarse - 1))
+
+
+# ---------------------------------------------------------------------------- MoorDyn
+MOORDYN_INPUT = """--------------------- MoorDyn Input File ------------------------------------
+Towed cable (cablebody benchmark)
+----------------------- LINE TYPES ------------------------------------------
+TypeName   Diam    Mass/m     EA     BA/-zeta    EI    Cd     Ca     CdAx    CaAx
+(name)     (m)     (kg/m)     (N)    (N-s/-)     (-)   (-)    (-)    (-)     (-)
+cable      {d}  {m}   {ea}   -1          0     {cd}  1.0    0.0     0.0
+---------------------- POINTS --------------------------------
+ID     Attachment  X       Y     Z      M      V       CdA   CA
+(#)    (-)         (m)     (m)   (m)    (kg)   (m^3)   (m^2) (-)
+1      Coupled     0       0     0      0      0       0     0
+2      Free        {xb}    0     {zb}   0      0       0     0
+---------------------- LINES --------------------------------------
+ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
+(#)  (name)     (#)      (#)      (m)       (-)      (-)
+1    cable      2        1        {length}  {segments}   -
+---------------------- OPTIONS -----------------------------------------
+{dt}   dtM
+{g}    g
+{rho}  rho
+5000    WtrDpth
+0       writeLog
+------------------------- need this line -------------------------------------
+"""
+
+
+@contextmanager
+def quiet_stdout():
+    """MoorDyn prints progress on the C stdout at every call: send it to /dev/null."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    try:
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(null)
+        os.close(saved)
+
+
+def critical_angle(speed: float) -> float:
+    return brentq(
+        lambda p: 0.5 * DENSITY * NORMAL_DRAG * DIAMETER * (speed * math.sin(p)) ** 2
+        - WEIGHT * math.cos(p), 1e-6, math.pi / 2,
+    )
+
+
+def steady_nodes(segments: int, stiffness: float) -> np.ndarray:
+    """Nodes of MoorDyn's steady tow, free end first: straight at the critical angle, each
+    segment stretched by its tension (the loads below its mid-length) over EA."""
+    phi = critical_angle(V0)
+    tangent = np.array([math.cos(phi), 0.0, math.sin(phi)])
+    length = LENGTH / segments
+    tension = WEIGHT * math.sin(phi) * length * (np.arange(segments) + 0.5)
+    stretched = length * (1 + tension / stiffness)
+    above = np.cumsum(stretched[::-1])[::-1]
+    return np.vstack([-above[:, None] * tangent[None, :], np.zeros((1, 3))])
+
+
+def moordyn_history(segments: int, stiffness: float, step_factor: float, outer=0.25):
+    """MoorDyn's top tension on the 1 s grid, and its wall time (Step calls only)."""
+    import moordyn
+
+    length = LENGTH / segments
+    dt = step_factor * length / math.sqrt(stiffness / MASS)
+    nodes = steady_nodes(segments, stiffness)
+    folder = Path(tempfile.mkdtemp())
+    path = folder / "lines.txt"
+    path.write_text(MOORDYN_INPUT.format(
+        d=DIAMETER, m=MASS, ea=stiffness, cd=NORMAL_DRAG, xb=nodes[0, 0], zb=nodes[0, 2],
+        length=LENGTH, segments=segments, dt=dt, g=GRAVITY, rho=DENSITY))
+    times = np.arange(0.0, END + outer / 2, outer)
+    ship = PROFILE.distance(times)
+    history = np.full(times.size, np.nan)
+    with quiet_stdout():
+        system = moordyn.Create(str(path))
+        moordyn.Init_NoIC(system, [0.0, 0.0, 0.0], [V0, 0.0, 0.0])
+        # Patch the serialised state: a count (1) and size (6) then the free point's
+        # position and velocity, a count (n - 1) and size (6) then each inner node's
+        # (found by probing MoorDyn 2.7's layout; checked by the steady first output).
+        raw = bytearray(moordyn.Serialize(system))
+        state = np.frombuffer(bytes(raw), dtype=np.float64, count=len(raw) // 8).copy()
+        counts = np.frombuffer(bytes(raw), dtype=np.uint64, count=len(raw) // 8)
+        assert tuple(counts[[11, 12, 19, 20]]) == (1, 6, segments - 1, 6), "layout changed"
+        velocity = np.array([V0, 0.0, 0.0])
+        state[13:19] = np.concatenate([nodes[0], velocity])
+        for k in range(1, segments):
+            state[21 + 6 * (k - 1): 27 + 6 * (k - 1)] = np.concatenate([nodes[k], velocity])
+        raw[: state.size * 8] = state.tobytes()
+        moordyn.Deserialize(system, bytes(raw))
+        started = time.perf_counter()
+        try:
+            for k in range(times.size - 1):
+                mean_speed = (ship[k + 1] - ship[k]) / outer
+                force = moordyn.Step(system, [ship[k], 0.0, 0.0], [mean_speed, 0.0, 0.0],
+                                     times[k], outer)
+                history[k + 1] = math.hypot(force[0], force[2])
+        except RuntimeError:
+            history[:] = np.nan
+        wall = time.perf_counter() - started
+        moordyn.Close(system)
+    grid = np.arange(0.0, END + OUTPUT / 2, OUTPUT)
+    steady = LENGTH * WEIGHT * math.sin(critical_angle(V0))
+    history[0] = steady
+    return np.interp(grid, times, history), wall, dt
+
+
+# ---------------------------------------------------------------------------- main
+def main() -> None:
+    from importlib.metadata import version
+
+    import moordyn  # noqa: F401 - fail early if the peer code is missing
+
+    print(f"cablebody {cb.__version__}, moordyn {version('moordyn')}, numpy {np.__version__}")
+    started = time.perf_counter()
+    reference, spread = reference_history()
+    print(f"reference: Richardson of 32 and 64 elements, Radau rtol 1e-9 "
+          f"({time.perf_counter() - started:.1f} s; 32 vs 64 differ by {spread:.2e})")
+
+    def error(history):
+        return float(np.max(np.abs(history / reference - 1)))
+
+    rows = []
+    print("\ncablebody (simulate, best of 3)")
+    print("| elements | method | rtol | wall (s) | RHS evaluations | max error |")
+    print("| ---: | --- | ---: | ---: | ---: | ---: |")
+    settings = [(n, "auto", rtol) for n in (4, 6, 10, 20) for rtol in (1e-2, 1e-3, 1e-5)]
+    settings += [(6, "LSODA", 1e-3), (10, "LSODA", 1e-5), (6, "RK45", 1e-3),
+                 (10, "RK45", 1e-5), (6, "DOP853", 1e-5)]
+    for elements, method, rtol in settings:
+        wall, run = best_of(3 if method in ("auto", "LSODA") else 1,
+                            lambda e=elements, m=method, r=rtol: simulate(
+                                CASE, elements=e, rtol=r, method=m))
+        err = error(run.top_tension)
+        rows.append(("cablebody", f"{elements} elements, {run.method}, rtol {rtol:g}", wall, err))
+        print(f"| {elements} | {run.method} | {rtol:g} | {wall:.3f} | "
+              f"{run.evaluations['nfev']} | {err:.2e} |", flush=True)
+
+    print("\nMoorDyn (RK2, BA = -1, largest stable step)")
+    print("| segments | EA (N) | dtM (s) | wall (s) | max error |")
+    print("| ---: | ---: | ---: | ---: | ---: |")
+    histories = {}
+    for segments, stiffness in ((5, 1e6), (10, 1e6), (20, 1e6), (10, 1e7), (10, 1e8),
+                                (20, 1e8)):
+        for factor in (1.4, 1.2, 1.0, 0.8):
+            history, wall, dt = moordyn_history(segments, stiffness, factor)
+            if np.all(np.isfinite(history)):
+                break
+        err = error(history)
+        histories[(segments, stiffness)] = history
+        rows.append(("MoorDyn", f"{segments} segments, EA {stiffness:.0e} N", wall, err))
+        print(f"| {segments} | {stiffness:.0e} | {dt:.3g} | {wall:.2f} | {err:.2e} |",
+              flush=True)
+
+    within = [row for row in rows if row[3] < 0.01]
+    for code in ("cablebody", "MoorDyn"):
+        best = min((row for row in within if row[0] == code), key=lambda row: row[2])
+        print(f"\nfastest {code} within 1 %: {best[1]}: {best[2]:.3f} s (error {best[3]:.2e})")
+    ours = min(row[2] for row in within if row[0] == "cablebody")
+    theirs = min(row[2] for row in within if row[0] == "MoorDyn")
+    print(f"speed-up at equal accuracy (1 %): {theirs / ours:.0f}x")
+
+    print("\nthe two histories (top tension, N)")
+    grid = np.arange(0.0, END + OUTPUT / 2, OUTPUT)
+    ours10 = simulate(CASE, elements=10, rtol=1e-6).top_tension
+    theirs10 = histories[(10, 1e8)]
+    print("| t (s) | reference | cablebody 10 elements | MoorDyn 10 segments, EA 1e8 |")
+    print("| ---: | ---: | ---: | ---: |")
+    for t in (0, 60, 120, 180, 240, 300, 400, 600, 900, 1200):
+        i = int(np.argmin(np.abs(grid - t)))
+        print(f"| {t} | {reference[i]:.1f} | {ours10[i]:.1f} | {theirs10[i]:.1f} |")
+    print(f"largest difference cablebody 10 vs MoorDyn 10 (EA 1e8): "
+          f"{np.max(np.abs(ours10 / theirs10 - 1)):.2e}")
+    print(f"largest difference cablebody 20 vs MoorDyn 20 (EA 1e8): "
+          f"{np.max(np.abs(cablebody_history(20, 1e-6) / histories[(20, 1e8)] - 1)):.2e}")
+
+    print("\ncost of one right-hand side (best of 5 x 200 calls)")
+    print("| elements | us per call | us per element |")
+    print("| ---: | ---: | ---: |")
+    for n in (8, 16, 32, 64, 128, 256, 512, 1024):
+        model = LinkedElementModel.from_case(CASE, n)
+        state = np.concatenate([np.full(n, 1.0), np.full(n, 1e-3)])
+        calls = 200
+        wall, _ = best_of(5, lambda m=model, y=state, c=calls: [m.rhs(100.0, y) for _ in range(c)])
+        print(f"| {n} | {1e6 * wall / calls:.1f} | {1e6 * wall / calls / n:.2f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+"""The demo report's frequency-response section (listed in ``commands.demo.SECTIONS``).
+
+Runs every embedded case that has a ``[frequency]`` section, draws its force operators,
+normalised spring rates (Breslin Fig. 2) and, with a buoy, its RAOs, and puts Breslin's
+published numbers for his nylon line beside ours.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from ..case import CaseError
+from ..io.embedded import embedded_case
+from .common import writing
+
+__all__ = ["frequency_section"]
+
+#: Breslin (1974) eqs 67-71: where his nylon line's spring rates change sign, rad/s.
+BRESLIN_NYLON = {"heave": 0.84, "surge": 0.16}
+
+
+def frequency_section(directory: Path, names: Sequence[str]):
+    """Force operators of each embedded case with a [frequency] section."""
+    import matplotlib.pyplot as plt
+
+    from ..frequency import TautVerticalCable, frequency_response
+    from ..linear.errors import LinearisationError
+    from ..plotting.frequency import frequency_figures
+    from ..statics import StaticsError
+    from .demo import SectionResult
+
+    summaries: dict[str, Any] = {}
+    figures: list[Path] = []
+    failures: list[str] = []
+    lines = ["## Frequency response (Breslin)", ""]
+    for name in names:
+        case = embedded_case(name)
+        if case.frequency is None:
+            continue
+        try:
+            result = frequency_response(case)
+        except (StaticsError, CaseError, LinearisationError) as error:
+            message = " ".join(str(error).split())
+            summaries[name] = {"error": message}
+            failures.append(f"{name}: frequency response failed: {message}")
+            lines.append(f"* {name}: failed: {message}")
+            continue
+        with writing(directory):
+            drawn = frequency_figures(result)
+            for key, figure in drawn.items():
+                path = directory / f"{name}_{key}.png"
+                figure.savefig(path, dpi=100)
+                plt.close(figure)
+                figures.append(path)
+        static = -result.cable.static_impedance
+        entry: dict[str, Any] = {
+            "frequencies": int(result.omega.size),
+            "quasi_static_stiffness": static.tolist(),
+        }
+        text = (
+            f"* **{name}**: {result.omega.size} frequencies; quasi-static stiffness "
+            f"K_xx = {static[0, 0]:.4g} N/m, K_zz = {static[1, 1]:.4g} N/m"
+        )
+        if result.buoy is not None:
+            entry["natural_frequencies"] = result.natural_frequencies.tolist()
+            entry["heave_natural_frequency"] = result.heave_natural_frequency
+            text += (
+                f"; coupled natural frequencies "
+                f"{', '.join(f'{w:.4g}' for w in result.natural_frequencies)} rad/s"
+            )
+        if name.startswith("breslin_nylon"):
+            taut = TautVerticalCable.from_case(case)
+            heave, surge = taut.sign_changes("heave")[0], taut.sign_changes("surge")[0]
+            entry["heave_sign_change"] = float(heave)
+            entry["surge_sign_change"] = float(surge)
+            text += (
+                f"; heave rate changes sign at {heave:.3f} rad/s (Breslin "
+                f"{BRESLIN_NYLON['heave']}), surge at {surge:.3f} rad/s (Breslin "
+                f"{BRESLIN_NYLON['surge']}, who drops the strain in c: "
+                f"{TautVerticalCable.from_case(case, strain=False).sign_changes('surge')[0]:.3f})"
+            )
+        summaries[name] = entry
+        lines.append(text)
+    if len(lines) == 2:
+        lines.append("No embedded case has a [frequency] section.")
+    lines += ["", *(f"![{path.stem}]({path.name})" for path in figures)]
+    return SectionResult("frequency", summaries, "\n".join(lines), tuple(figures), tuple(failures))

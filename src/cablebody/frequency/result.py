@@ -1,0 +1,122 @@
+"""The result of a frequency response: force operators, and RAOs when the case has a buoy."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..case import Case
+from ..statics.result import StaticsResult
+from .coupling import BuoyResponse
+from .operators import CableOperators
+
+__all__ = ["FrequencyResult"]
+
+OPERATOR_KEYS = ("dX_dxdot", "dX_dzdot", "dZ_dxdot", "dZ_dzdot")
+
+
+def _complex(value) -> dict[str, float]:
+    return {"real": float(np.real(value)), "imag": float(np.imag(value))}
+
+
+@dataclass(frozen=True)
+class FrequencyResult:
+    """Breslin's force operators of a cable over frequency, and the moored buoy's response.
+
+    Conventions: ``exp(i omega t)``; force on the top support (the buoy) by the cable;
+    global ``x`` (horizontal, along the stream) and ``z`` (up); pitch about +y (turning
+    +z towards +x); tensions are effective tensions.
+
+    Attributes
+    ----------
+    case : Case
+    equilibrium : StaticsResult
+    cable : CableOperators
+        ``impedance`` (per displacement, N/m), ``velocity_operators`` (N s/m), top
+        tension and angle, and the dynamic state along the cable.
+    buoy : BuoyResponse or None
+        RAOs, attachment motion, top tension per unit wave amplitude, altered matrix.
+    natural_frequencies : ndarray, shape (3,), or None
+        Undamped coupled natural frequencies of the buoy on its cable (eq. 90), rad/s.
+    heave_natural_frequency : float or None
+        Breslin's uncoupled heave frequency (eq. 90 with heave alone), rad/s.
+    drag : str
+        The drag linearisation used.
+    """
+
+    case: Case
+    equilibrium: StaticsResult
+    cable: CableOperators
+    buoy: BuoyResponse | None
+    natural_frequencies: np.ndarray | None
+    heave_natural_frequency: float | None
+    drag: str
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Frequencies, rad/s."""
+        return self.cable.omega
+
+    @property
+    def velocity_operators(self) -> np.ndarray:
+        """``dF/d(velocity)`` (n, 2, 2), N s/m: rows X, Z; columns xdot, zdot."""
+        return self.cable.velocity_operators
+
+    @property
+    def impedance(self) -> np.ndarray:
+        """``dF/d(displacement)`` (n, 2, 2), N/m."""
+        return self.cable.impedance
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON of ``cablebody frequency --json``: ``{"frequencies": [...]}``."""
+        entries = []
+        operators = self.velocity_operators
+        for i, omega in enumerate(self.omega):
+            entry: dict[str, Any] = {"omega": float(omega)}
+            for key, (row, column) in zip(OPERATOR_KEYS, np.ndindex(2, 2), strict=True):
+                entry[key] = _complex(operators[i, row, column])
+            entry["top_tension_per_x"] = _complex(self.cable.top_tension[i, 0])
+            entry["top_tension_per_z"] = _complex(self.cable.top_tension[i, 1])
+            if self.buoy is not None:
+                entry["rao"] = {
+                    name: _complex(self.buoy.rao[i, k])
+                    for k, name in enumerate(("surge", "heave", "pitch"))
+                }
+                entry["top_tension_per_wave_amplitude"] = _complex(self.buoy.top_tension[i])
+            entries.append(entry)
+        out: dict[str, Any] = {
+            "units": {
+                "omega": "rad/s",
+                "force_velocity_derivatives": "N s/m (force on the top support by the cable)",
+                "top_tension_per_x": "N/m",
+                "rao": "m/m (surge, heave), rad/m (pitch)",
+                "top_tension_per_wave_amplitude": "N/m",
+            },
+            "drag_linearisation": self.drag,
+            "frequencies": entries,
+        }
+        if self.natural_frequencies is not None:
+            out["natural_frequencies"] = [
+                None if not np.isfinite(w) else float(w) for w in self.natural_frequencies
+            ]
+            out["heave_natural_frequency"] = self.heave_natural_frequency
+        return out
+
+    def to_dataset(self):
+        """The result as an :class:`xarray.Dataset` over ``omega`` (real and imaginary
+        parts along a ``part`` dimension, NetCDF-3 ready)."""
+        from ..io.frequency import frequency_dataset
+
+        return frequency_dataset(self)
+
+    def plot(self, directory=None, **kwargs):
+        """Force operators, normalised spring rates (Breslin Fig. 2) and RAOs.
+
+        Returns the figures (:func:`cablebody.plotting.frequency.frequency_figures`); with
+        ``directory``, also writes them there as PNG files.
+        """
+        from ..plotting.frequency import frequency_figures
+
+        return frequency_figures(self, directory=directory, **kwargs)

@@ -1,0 +1,79 @@
+"""The linearised cable: one implementation for stability (complex lambda) and frequency
+response (lambda = i omega).
+
+STATUS (for the stability engineer): the API below is usable. ``LinearCable``,
+``EndResponse`` (``impedance``, ``displacement``/``force`` bases, ``states``) and the
+segment/ODE transfer are tested (tests/test_linear*.py). Derivation:
+docs/theory/linear_cable.md.
+
+Usage
+-----
+>>> import cablebody as cb
+>>> from cablebody.linear import LinearCable
+>>> eq = cb.statics(case)                                        # doctest: +SKIP
+>>> cable = LinearCable.from_statics(eq, drag="jacobian")         # doctest: +SKIP
+>>> lam = np.array([0.1 + 1.0j, -0.2 + 3.0j])                      # 1/s, exp(lambda t)
+>>> resp = cable.end_response(lam, at="top", plane="in-plane")    # doctest: +SKIP
+>>> resp.impedance            # (2, 2, 2): dF/dd, force ON the support BY the cable, N/m
+>>> resp.states([1.0, 0.0])   # (2, p, 4): (xi, eta, tau, theta) along resp.arc_length
+>>> cable.end_impedance(lam, at="bottom", plane="lateral")         # (2, 1, 1), N/m
+
+* ``at`` is the end that moves (and carries the body); the other end is held fixed:
+  ``"top"`` (s = L) for a buoy or tethered body on an anchored line, ``"bottom"`` (s = 0)
+  for a towed body below a fixed towing point. The end must have a positive tension.
+* ``plane="in-plane"``: 2 x 2 in global (x, z); ``"lateral"``: 1 x 1 in y.
+* ``method="segments"`` (default, ``segments=64``): DeLaurier TN 68's constant-coefficient
+  segments from ``StaticsResult.segments(n)``, exact ``expm`` in each (converges as
+  ``1/n^2``); ``method="magnus"`` integrates the exact coefficients to ``rtol`` (sixth
+  order, grid refined per lambda: the fast accurate one); ``method="ode"`` does the same
+  with ``solve_ivp`` (the independent check).
+* ``LinearCable.from_statics(eq, drag="breslin")``: Breslin's App. B (F_u = 0);
+  ``rotating_stream=True``: his turning-stream added-mass term (A21);
+  ``wall_tension=True``: his Table 1 (default: Table 2, the effective tension).
+* ``cablebody.linear.equivalent.equivalent_response``: amplitude-dependent equivalent
+  linearisation of the drag at one frequency (segments), iterated to the response.
+* The impedance is regular at ``lambda = 0`` (the quasi-static stiffness is
+  ``-impedance``) and for an inextensible cable. Where it does not exist (a straight
+  inextensible cable moved along itself) ``.impedance`` raises and the pair of bases
+  ``resp.displacement``, ``resp.force`` (columns = admissible end motions and the forces
+  that go with them) gives a characteristic function without inverting anything:
+  ``det(body_matrix(lam) @ resp.displacement - resp.force) = 0``.
+* Force per unit end *velocity* is ``impedance / lambda``.
+"""
+
+from .coefficients import (
+    CableConstants,
+    Equilibrium,
+    Stations,
+    in_plane_matrices,
+    lateral_matrices,
+    segment_stations,
+    stations_at,
+)
+from .drag import DRAG_LINEARISATIONS, DragDerivatives, drag_derivatives, equivalent_derivatives
+from .errors import LinearisationError
+from .magnus import coefficient_kinks, magnus_response
+from .model import METHODS, LinearCable
+from .transfer import EndResponse, ode_response, segment_response
+
+__all__ = [
+    "DRAG_LINEARISATIONS",
+    "METHODS",
+    "CableConstants",
+    "DragDerivatives",
+    "EndResponse",
+    "Equilibrium",
+    "LinearCable",
+    "LinearisationError",
+    "Stations",
+    "coefficient_kinks",
+    "drag_derivatives",
+    "equivalent_derivatives",
+    "in_plane_matrices",
+    "lateral_matrices",
+    "magnus_response",
+    "ode_response",
+    "segment_response",
+    "segment_stations",
+    "stations_at",
+]

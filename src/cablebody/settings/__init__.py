@@ -1,0 +1,1 @@
+"""Case-file sections that configure an analysis (one module per analysis)."""

@@ -1,0 +1,273 @@
+"""Root loci over one case parameter and stability maps over two.
+
+:func:`root_locus` finds all roots of both families at each value of a dotted case path
+(``"cable.length"``, ``"tow.speed"``, ``"body.rigid.attachment"``,
+``"body.rigid.derivatives.C_n_p"``...) and joins them into branches; :func:`stability_map`
+gives the margin (largest real part) of each family over a grid of two parameters, with a
+progress bar and, optionally, several processes. A value at which the analysis fails is a
+marked entry (NaN and its message), not a crashed sweep.
+"""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..case import Case, CaseError
+from ..statics.errors import StaticsError
+from .errors import StabilityError
+from .problem import StabilityProblem
+from .result import FamilyRoots
+from .roots import Region
+from .solver import FAMILY_NAMES, solve_family
+
+__all__ = ["RootLocus", "root_locus", "stability_map"]
+
+_FAILURES = (StaticsError, CaseError, StabilityError)
+
+
+@dataclass(frozen=True)
+class RootLocus:
+    """The roots of both families along one parameter.
+
+    Attributes
+    ----------
+    parameter : str
+        The dotted case path.
+    values : ndarray, shape (n,)
+        Its values (SI).
+    longitudinal, lateral : tuple of (FamilyRoots or None)
+        Per value (None where the analysis failed).
+    errors : tuple of str
+        Per value: the failure's message, or ``""``.
+    """
+
+    parameter: str
+    values: np.ndarray
+    longitudinal: tuple[FamilyRoots | None, ...]
+    lateral: tuple[FamilyRoots | None, ...]
+    errors: tuple[str, ...]
+
+    def family(self, name: str) -> tuple[FamilyRoots | None, ...]:
+        if name not in FAMILY_NAMES:
+            raise ValueError(f"family must be one of {FAMILY_NAMES}, got {name!r}")
+        return getattr(self, name)
+
+    def margins(self, family: str = "lateral") -> np.ndarray:
+        """Largest real part of the family at each value, 1/s (NaN where it failed)."""
+        return np.array([np.nan if r is None else r.margin for r in self.family(family)])
+
+    def branches(self, family: str = "lateral") -> np.ndarray:
+        """The roots joined into branches, shape (n, b), complex (NaN where absent).
+
+        Roots at neighbouring values are paired by least total distance (Hungarian
+        assignment); a root with no partner starts a new branch.
+        """
+        rows = [np.array([]) if r is None else r.growth_rates for r in self.family(family)]
+        columns: list[list[complex]] = []
+        previous: np.ndarray = np.array([], complex)
+        owners: list[int] = []
+        for i, roots in enumerate(rows):
+            assigned = [-1] * len(roots)
+            if len(previous) and len(roots):
+                cost = np.abs(roots[:, None] - previous[None, :])
+                rr, cc = linear_sum_assignment(cost)
+                for r, c in zip(rr, cc, strict=True):
+                    assigned[r] = owners[c]
+            for r, owner in enumerate(assigned):
+                if owner < 0:
+                    columns.append([complex(np.nan, np.nan)] * i)
+                    assigned[r] = len(columns) - 1
+            for column in columns:
+                column.append(complex(np.nan, np.nan))
+            for r, owner in enumerate(assigned):
+                columns[owner][i] = roots[r]
+            previous, owners = roots, assigned
+        if not columns:
+            return np.full((len(rows), 0), np.nan, complex)
+        return np.array(columns, complex).T
+
+    def to_dataset(self):
+        """An :class:`xarray.Dataset` over (value, root), NaN-padded, units in attrs."""
+        from ..io.stability import locus_dataset
+
+        return locus_dataset(self)
+
+    def plot(self, family: str = "lateral", ax=None, **kwargs):
+        """Root locus in the complex plane (CR-2021 Figs 18-19 style)."""
+        from ..plotting.stability import plot_locus
+
+        return plot_locus(self, family=family, ax=ax, **kwargs)
+
+
+def _solve(case: Case, region: Region | None, families) -> tuple[dict, str]:
+    try:
+        problem = StabilityProblem.from_case(case)
+        return {f: solve_family(problem, f, region, modes=False) for f in families}, ""
+    except _FAILURES as error:
+        return {}, " ".join(str(error).split())
+
+
+def root_locus(
+    case: Case,
+    parameter: str,
+    values,
+    region: Region | None = None,
+    progress: bool = False,
+) -> RootLocus:
+    """All roots of both families at each value of a case parameter.
+
+    Parameters
+    ----------
+    case : Case
+    parameter : str
+        Dotted case path (SI numbers, or strings with units).
+    values : sequence
+    region : Region, optional
+        Searched at every value (default: the region of the case itself, so that the loci
+        are comparable).
+    progress : bool
+        Show a progress bar (tqdm).
+    """
+    values = list(values)
+    if region is None:
+        region = StabilityProblem.from_case(case).region
+    found = {name: [] for name in FAMILY_NAMES}
+    errors = []
+    for value in _progress(values, progress, f"root locus over {parameter}"):
+        families, error = _solve(case.replace({parameter: value}), region, FAMILY_NAMES)
+        for name in FAMILY_NAMES:
+            found[name].append(families.get(name))
+        errors.append(error)
+    numeric = np.array([_number(case, parameter, v) for v in values])
+    return RootLocus(
+        parameter, numeric, tuple(found["longitudinal"]), tuple(found["lateral"]), tuple(errors)
+    )
+
+
+def _number(case: Case, parameter: str, value) -> float:
+    if isinstance(value, (int, float)):
+        return float(value)
+    node = case.replace({parameter: value})
+    for key in parameter.split("."):
+        node = getattr(node, key)
+    return float(node)
+
+
+def _progress(items, show: bool, description: str):
+    if not show:
+        return items
+    from tqdm import tqdm
+
+    return tqdm(items, desc=description, unit="case")
+
+
+def _map_point(job):
+    case, x_path, x, y_path, y, region, families = job
+    try:
+        changed = case.replace({x_path: x, y_path: y})
+    except CaseError as error:
+        return {}, " ".join(str(error).split())
+    result, error = _solve(changed, region, families)
+    out = {}
+    for name, roots in result.items():
+        lead = roots.least_damped
+        out[name] = (
+            roots.margin,
+            math.nan if lead is None else lead.frequency_hz,
+            bool(roots.complete),
+        )
+    return out, error
+
+
+def stability_map(
+    case: Case,
+    x: tuple[str, object],
+    y: tuple[str, object],
+    families=FAMILY_NAMES,
+    region: Region | None = None,
+    workers: int = 1,
+    progress: bool = True,
+):
+    """Stable / unstable and the margin of each family over a grid of two parameters.
+
+    Parameters
+    ----------
+    case : Case
+    x, y : (str, sequence)
+        Dotted case path and its values, for each axis of the grid.
+    families : sequence of str
+    region : Region, optional
+        Searched at every point (default: the case's own region).
+    workers : int
+        Processes (1: in this process).
+    progress : bool
+        Show a progress bar (tqdm).
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``(x, y)``: ``margin_<family>`` (1/s; negative is stable),
+        ``frequency_<family>`` (Hz, of the least-damped root), ``stable_<family>``, and
+        ``error`` (the message where the analysis failed, else ``""``).
+    """
+    import xarray as xr
+
+    (x_path, x_values), (y_path, y_values) = x, y
+    x_values, y_values = list(x_values), list(y_values)
+    families = tuple(families)
+    if region is None:
+        region = StabilityProblem.from_case(case).region
+    jobs = [(case, x_path, xv, y_path, yv, region, families) for xv in x_values for yv in y_values]
+    description = f"stability map {x_path} x {y_path}"
+    if workers > 1:
+        with ProcessPoolExecutor(max_workers=int(workers)) as pool:
+            chunk = max(1, len(jobs) // (8 * int(workers)))
+            results = list(
+                _progress(pool.map(_map_point, jobs, chunksize=chunk), progress, description)
+            )
+    else:
+        results = [_map_point(job) for job in _progress(jobs, progress, description)]
+    shape = (len(x_values), len(y_values))
+    data = {}
+    for name in families:
+        margin = np.full(shape, np.nan)
+        frequency = np.full(shape, np.nan)
+        stable = np.zeros(shape, bool)
+        for index, (values, _) in enumerate(results):
+            if name in values:
+                i, j = divmod(index, len(y_values))
+                margin[i, j], frequency[i, j], complete = values[name]
+                stable[i, j] = complete and margin[i, j] < 0
+        data[f"margin_{name}"] = (
+            ("x", "y"),
+            margin,
+            {"units": "1/s", "long_name": f"largest real part of the {name} roots"},
+        )
+        data[f"frequency_{name}"] = (
+            ("x", "y"),
+            frequency,
+            {"units": "Hz", "long_name": f"frequency of the least-damped {name} root"},
+        )
+        data[f"stable_{name}"] = (("x", "y"), stable, {"long_name": f"{name} family stable"})
+    errors = np.array([error for _, error in results], dtype=object).reshape(shape)
+    data["error"] = (("x", "y"), errors.astype(str), {"long_name": "why the point failed"})
+    coords = {
+        "x": ("x", [_number(case, x_path, v) for v in x_values], {"long_name": x_path}),
+        "y": ("y", [_number(case, y_path, v) for v in y_values], {"long_name": y_path}),
+    }
+    dataset = xr.Dataset(data, coords=coords)
+    dataset.attrs.update(
+        {
+            "title": "cablebody stability map",
+            "x_parameter": x_path,
+            "y_parameter": y_path,
+            "region_real": list(region.real),
+            "region_imag": list(region.imag),
+        }
+    )
+    return dataset

@@ -1,0 +1,239 @@
+"""The stability problem of one case: its equilibrium, body, cable and characteristic functions.
+
+:class:`StabilityProblem` is what the solver works on: it solves the statics once, builds
+the body's linearised equations (:mod:`.body`) and the linearised cable
+(:class:`cablebody.linear.LinearCable`), and hands out one characteristic function per
+family, DeLaurier's (:mod:`.characteristic`) or the light-cable model's
+(:mod:`.light_cable`), with the default region of the complex plane to search.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from ..case import Case
+from ..linear import LinearCable, LinearisationError, Stations, segment_response
+from ..settings.stability import StabilitySettings
+from ..statics import statics as solve_statics
+from ..statics.result import StaticsResult
+from .body import FAMILIES, BodyEquations, linear_body
+from .characteristic import CharacteristicFunction
+from .errors import StabilityInputError
+from .light_cable import LightCableFamily
+from .roots import ROOT_FINDERS, Region, RootFinder
+
+__all__ = ["StabilityProblem", "auto_segments", "refined"]
+
+#: Largest turn of the tangent (rad) and relative change of tension within a segment
+#: chosen by ``segments = "auto"``.
+_SEGMENT_TURN, _SEGMENT_TENSION, _MAX_AUTO = 0.05, 0.05, 32
+
+
+#: Stations along the cable at which a mode shape is reported (at least).
+_MODE_POINTS = 32
+
+
+def refined(stations: Stations, pieces: int) -> Stations:
+    """The same segments each cut into ``pieces`` equal parts with the same coefficients."""
+    if pieces <= 1:
+        return stations
+    offsets = (np.arange(pieces) + 0.5) / pieces - 0.5  # midpoints within a segment
+    arc = (stations.arc_length[:, None] + offsets[None, :] * stations.length[:, None]).ravel()
+
+    def repeat(values):
+        return np.repeat(np.asarray(values), pieces, axis=0)
+
+    drag = stations.drag
+    return Stations(
+        arc_length=arc,
+        length=repeat(stations.length) / pieces,
+        tension=repeat(stations.tension),
+        angle=repeat(stations.angle),
+        curvature=repeat(stations.curvature),
+        tension_gradient=repeat(stations.tension_gradient),
+        stream=repeat(stations.stream),
+        shear=repeat(stations.shear),
+        load_t=repeat(stations.load_t),
+        load_n=repeat(stations.load_n),
+        drag=type(drag)(
+            repeat(drag.velocity),
+            repeat(drag.flow),
+            repeat(drag.velocity_secant),
+            repeat(drag.flow_secant),
+        ),
+    )
+
+
+def auto_segments(result: StaticsResult) -> int:
+    """Segments for which no segment turns by more than 0.05 rad nor changes its tension
+    by more than 5 % (1 to 32)."""
+    angle, tension = result.angle, result.tension
+    turn = float(np.sum(np.abs(np.diff(angle))))
+    change = float(np.sum(np.abs(np.diff(tension)))) / max(float(np.mean(tension)), 1e-300)
+    need = max(turn / _SEGMENT_TURN, change / _SEGMENT_TENSION, 1.0)
+    return int(min(math.ceil(need - 1e-9), _MAX_AUTO))
+
+
+@dataclass(frozen=True)
+class StabilityProblem:
+    """One case's stability problem (build with :meth:`from_case`).
+
+    Attributes
+    ----------
+    case : Case
+    equilibrium : StaticsResult
+    body : BodyEquations
+    settings : StabilitySettings
+    """
+
+    case: Case
+    equilibrium: StaticsResult
+    body: BodyEquations
+    settings: StabilitySettings
+
+    @classmethod
+    def from_case(cls, case: Case, equilibrium: StaticsResult | None = None) -> StabilityProblem:
+        """Solve the statics (unless given) and linearise the body about it.
+
+        Raises
+        ------
+        StaticsError
+            When the case has no equilibrium.
+        StabilityInputError
+            When the case lacks what the stability analysis needs.
+        """
+        if equilibrium is None:
+            equilibrium = solve_statics(case)
+        if case.stability.root_finder not in ROOT_FINDERS:
+            raise StabilityInputError(
+                f"stability.root_finder: unknown root finder {case.stability.root_finder!r}; "
+                f"expected one of {', '.join(map(repr, ROOT_FINDERS))}"
+            )
+        return cls(case, equilibrium, linear_body(equilibrium), case.stability)
+
+    # ------------------------------------------------------------------ the cable
+    @cached_property
+    def segments(self) -> int:
+        """Number of DeLaurier segments used (``settings.segments`` or :func:`auto_segments`)."""
+        if self.settings.segments == "auto":
+            return auto_segments(self.equilibrium)
+        return int(self.settings.segments)
+
+    @cached_property
+    def cable(self) -> LinearCable:
+        try:
+            return LinearCable.from_statics(self.equilibrium, drag=self.settings.drag)
+        except LinearisationError as error:
+            raise StabilityInputError(str(error)) from None
+
+    def cable_end(self, family: str, refine: int = 1):
+        """``lambda -> EndResponse`` at the body's end, the other end fixed.
+
+        ``refine`` cuts every segment into that many equal pieces with the same
+        coefficients (the same solution, reported at more stations: for mode shapes).
+        """
+        plane = "in-plane" if family == "longitudinal" else "lateral"
+        cable, at = self.cable, self.body.end
+        if self.settings.method == "segments":
+            stations, equilibrium = refined(self.stations, refine), cable.equilibrium
+
+            def response(lam):
+                return segment_response(lam, stations, equilibrium, plane=plane, at=at)
+
+            return response
+
+        def integrated(lam):
+            return cable.end_response(lam, at=at, plane=plane, method="ode")
+
+        return integrated
+
+    @cached_property
+    def stations(self) -> Stations:
+        """DeLaurier's segments of the cable (computed once)."""
+        return self.cable.segments(self.segments)
+
+    # ------------------------------------------------------------------ the models
+    def characteristic(self, family: str) -> CharacteristicFunction:
+        """DeLaurier's characteristic function of one family."""
+        _check_family(family)
+        refine = max(1, math.ceil(_MODE_POINTS / self.segments))
+        return CharacteristicFunction.build(
+            self.body.family(family),
+            self.cable_end(family),
+            reference=self.reference_rate,
+            mode_end=self.cable_end(family, refine),
+        )
+
+    def light_cable(self, family: str) -> LightCableFamily:
+        """The light-cable model of one family."""
+        _check_family(family)
+        props = self.case.cable.properties(self.case.fluid.density, self.case.fluid.gravity)
+        return LightCableFamily.build(
+            self.body.family(family),
+            self.body.tension,
+            self.case.cable.length,
+            self.body.tangent[[0, 2]],
+            props.axial_stiffness,
+            self.body.end,
+        )
+
+    def model(self, family: str):
+        """The family's characteristic function in the case's ``model``."""
+        if self.settings.model == "light-cable":
+            return self.light_cable(family)
+        return self.characteristic(family)
+
+    # ------------------------------------------------------------------ where to look
+    @cached_property
+    def time_scale(self) -> float:
+        """The body's oscillation frequency scale (rad/s): the largest frequency of the
+        light-cable roots or the aerodynamic rate ``2U/b``, whichever is larger (the
+        largest light-cable root's size if nothing oscillates)."""
+        frequencies, sizes = [0.0], [0.0]
+        for family in FAMILIES:
+            roots = self.light_cable(family).polynomial_roots()
+            if roots.size:
+                frequencies.append(float(np.max(np.abs(roots.imag))))
+                sizes.append(float(np.max(np.abs(roots))))
+        body = self.body
+        if body.span and body.speed > 0:
+            frequencies.append(2 * body.speed / body.span)
+        rate = max(frequencies) or max(sizes)
+        if not rate > 0:
+            raise StabilityInputError(
+                "the body has no dynamics to analyse (zero mass or tension?): give a region"
+            )
+        return rate
+
+    @property
+    def default_region(self) -> Region:
+        """``-R/2 <= Re <= R/2``, ``-R/40 <= Im <= 2R`` with ``R`` the :attr:`time_scale`:
+        the body's modes and every cable mode as lightly damped and slow as they are
+        (DeLaurier's Figs 18-19 look at a band along the imaginary axis the same way);
+        the heavily damped modes further left only by asking for a wider region."""
+        r = self.time_scale
+        return Region((-0.5 * r, 0.5 * r), (-r / 40, 2.0 * r))
+
+    @property
+    def region(self) -> Region:
+        """The settings' region, or :attr:`default_region`."""
+        given = self.settings.region
+        if given is None:
+            return self.default_region
+        return Region(tuple(given.real), tuple(given.imag))
+
+    @property
+    def reference_rate(self) -> complex:
+        return 1j * self.time_scale
+
+    def root_finder(self) -> RootFinder:
+        return ROOT_FINDERS[self.settings.root_finder](tolerance=self.settings.tolerance)
+
+
+def _check_family(family: str) -> None:
+    if family not in FAMILIES:
+        raise ValueError(f"family must be one of {tuple(FAMILIES)}, got {family!r}")

@@ -1,0 +1,239 @@
+"""The results of a stability analysis: roots with their physical meaning, per family.
+
+``res = cb.stability(case)`` is a :class:`StabilityResult`; ``res.lateral`` and
+``res.longitudinal`` are :class:`FamilyRoots` (sequences of :class:`StabilityRoot`).
+Roots of a real system come in conjugate pairs; each pair is listed once, by its member
+with ``Im >= 0``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..case import Case
+from ..statics.result import StaticsResult
+from .characteristic import ModeShape
+from .roots import Region
+
+if TYPE_CHECKING:
+    from .critical import CriticalPoint
+
+__all__ = ["FamilyRoots", "StabilityResult", "StabilityRoot"]
+
+
+@dataclass(frozen=True)
+class StabilityRoot:
+    """One root ``lambda`` of a characteristic equation (perturbations ``~ exp(lambda t)``).
+
+    Attributes
+    ----------
+    growth_rate : complex, 1/s
+        ``lambda = lambda_r + i lambda_j``.
+    family : {"longitudinal", "lateral"}
+    multiplicity : int
+    residual : float
+        ``|F(lambda)|`` relative to ``|F|`` close by (small: a verified root).
+    cluster_radius : float, 1/s
+        For ``multiplicity > 1``: roots that close could not be told apart.
+    span, speed : float or None
+        DeLaurier's reference length ``b`` (m) and the relative speed ``U`` (m/s) at the
+        body, for :attr:`lambda_hat`.
+    mode : ModeShape or None
+        Body coordinates and cable displacement of the mode.
+    """
+
+    growth_rate: complex
+    family: str
+    multiplicity: int = 1
+    residual: float = 0.0
+    cluster_radius: float = 0.0
+    span: float | None = None
+    speed: float | None = None
+    mode: ModeShape | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def real(self) -> float:
+        """``lambda_r``, 1/s: positive grows, negative decays."""
+        return float(self.growth_rate.real)
+
+    @property
+    def imag(self) -> float:
+        """``lambda_j``, rad/s."""
+        return float(self.growth_rate.imag)
+
+    @property
+    def frequency_hz(self) -> float:
+        """``|lambda_j| / (2 pi)``, Hz (0 for a non-oscillatory root)."""
+        return abs(self.imag) / (2 * math.pi)
+
+    @property
+    def damping_ratio(self) -> float:
+        """``-lambda_r / |lambda|`` (1: critically damped or pure decay; < 0: unstable)."""
+        size = abs(self.growth_rate)
+        return -self.real / size if size > 0 else 0.0
+
+    @property
+    def stable(self) -> bool:
+        return self.real < 0
+
+    @property
+    def time_to_double(self) -> float:
+        """``ln 2 / lambda_r`` for a growing root, s (``inf`` otherwise)."""
+        return math.log(2) / self.real if self.real > 0 else math.inf
+
+    @property
+    def time_to_half(self) -> float:
+        """``ln 2 / -lambda_r`` for a decaying root, s (``inf`` otherwise)."""
+        return -math.log(2) / self.real if self.real < 0 else math.inf
+
+    @property
+    def lambda_hat(self) -> complex | None:
+        """DeLaurier's nondimensional root ``lambda b / (2U)`` (None without ``b`` or ``U``)."""
+        if not self.span or not self.speed:
+            return None
+        return self.growth_rate * self.span / (2 * self.speed)
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON record of ``cablebody stability --json``: SI, 1/s and Hz."""
+        out: dict[str, Any] = {
+            "real": self.real,
+            "imag": self.imag,
+            "frequency_hz": self.frequency_hz,
+            "damping_ratio": self.damping_ratio,
+        }
+        if self.multiplicity > 1:
+            out["multiplicity"] = self.multiplicity
+        return out
+
+
+@dataclass(frozen=True)
+class FamilyRoots(Sequence):
+    """The roots of one family found in a region (a sequence of :class:`StabilityRoot`).
+
+    Attributes
+    ----------
+    family : {"longitudinal", "lateral"}
+    roots : tuple of StabilityRoot
+        By decreasing real part (the least damped first).
+    region : Region
+        Where they were looked for, 1/s.
+    model : {"cable", "light-cable"}
+    complete : bool
+        Every root the argument principle counted in the region was found and verified
+        (always True for the light-cable polynomial).
+    count : int
+        Roots in the searched contour, conjugates included (-1: not counted).
+    evaluations : int
+        Evaluations of the characteristic function.
+    messages : tuple of str
+        What could not be resolved.
+    """
+
+    family: str
+    roots: tuple[StabilityRoot, ...]
+    region: Region
+    model: str = "cable"
+    complete: bool = True
+    count: int = -1
+    evaluations: int = 0
+    messages: tuple[str, ...] = ()
+
+    def __len__(self) -> int:
+        return len(self.roots)
+
+    def __getitem__(self, index):
+        return self.roots[index]
+
+    def __iter__(self) -> Iterator[StabilityRoot]:
+        return iter(self.roots)
+
+    @property
+    def growth_rates(self) -> np.ndarray:
+        """The roots as a complex array, 1/s."""
+        return np.array([r.growth_rate for r in self.roots], complex)
+
+    @property
+    def least_damped(self) -> StabilityRoot | None:
+        """The root with the largest real part (None if no root in the region)."""
+        return self.roots[0] if self.roots else None
+
+    @property
+    def margin(self) -> float:
+        """Largest real part, 1/s (``-inf`` with no root): negative means stable."""
+        return self.roots[0].real if self.roots else -math.inf
+
+    @property
+    def stable(self) -> bool:
+        """All roots found decay, and none was missed."""
+        return self.complete and self.margin < 0
+
+    def summary(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"roots": [r.summary() for r in self.roots]}
+        out["stable"] = self.stable
+        if not self.complete:
+            out["complete"] = False
+            out["messages"] = list(self.messages)
+        return out
+
+
+@dataclass(frozen=True)
+class StabilityResult:
+    """The roots of both families for one case.
+
+    Attributes
+    ----------
+    case : Case
+    equilibrium : StaticsResult
+    longitudinal, lateral : FamilyRoots
+    segments : int
+        DeLaurier segments of the cable model (0 for the light-cable model).
+    """
+
+    case: Case
+    equilibrium: StaticsResult
+    longitudinal: FamilyRoots
+    lateral: FamilyRoots
+    segments: int = 0
+
+    def family(self, name: str) -> FamilyRoots:
+        if name not in ("longitudinal", "lateral"):
+            raise ValueError(f"family must be 'longitudinal' or 'lateral', got {name!r}")
+        return getattr(self, name)
+
+    @property
+    def stable(self) -> bool:
+        return self.longitudinal.stable and self.lateral.stable
+
+    def critical_length(self, family: str = "lateral", **options) -> CriticalPoint:
+        """The cable length at which ``family``'s least-damped root crosses the imaginary
+        axis (:func:`cablebody.stability.critical_length`, same options)."""
+        from .critical import critical_length
+
+        return critical_length(self.case, family=family, **options)
+
+    def critical_speed(self, family: str = "lateral", **options) -> CriticalPoint:
+        """The stream or tow speed of neutral stability (:func:`critical_speed`)."""
+        from .critical import critical_speed
+
+        return critical_speed(self.case, family=family, **options)
+
+    def summary(self) -> dict[str, Any]:
+        """``{"longitudinal": {...}, "lateral": {...}}``, as ``cablebody stability --json``."""
+        return {"longitudinal": self.longitudinal.summary(), "lateral": self.lateral.summary()}
+
+    def to_dataset(self):
+        """Both families' roots as an :class:`xarray.Dataset` (units in attrs)."""
+        from ..io.stability import roots_dataset
+
+        return roots_dataset(self)
+
+    def plot(self, ax=None, **kwargs):
+        """Both families' roots in the complex plane (:func:`plotting.stability.plot_roots`)."""
+        from ..plotting.stability import plot_roots
+
+        return plot_roots(self, ax=ax, **kwargs)

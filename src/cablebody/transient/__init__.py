@@ -1,0 +1,40 @@
+"""Transient: the towed cable in the time domain while the ship changes speed.
+
+Vaz & Patel's linked-element model (:mod:`.model`), started from its exact steady tow at
+the initial speed (:mod:`.equilibrium`), integrated by scipy's ``solve_ivp``
+(:mod:`.integrators`, :mod:`.solver`) under a speed history (:mod:`.profiles`), giving a
+:class:`TransientResult` (:mod:`.result`). Theory: ``docs/theory/transient.md``.
+"""
+
+from .errors import SlackCableError, SlackWarning, TransientError
+from .integrators import INTEGRATORS
+from .profiles import (
+    SPEED_PROFILES,
+    ConstantSpeed,
+    FunctionSpeed,
+    LinearRamp,
+    ParabolicRamp,
+    SpeedProfile,
+    TableSpeed,
+)
+from .result import SlackEvent, TransientResult
+from .settings import SimulationSettings
+from .solver import simulate
+
+__all__ = [
+    "INTEGRATORS",
+    "SPEED_PROFILES",
+    "ConstantSpeed",
+    "FunctionSpeed",
+    "LinearRamp",
+    "ParabolicRamp",
+    "SimulationSettings",
+    "SlackCableError",
+    "SlackEvent",
+    "SlackWarning",
+    "SpeedProfile",
+    "TableSpeed",
+    "TransientError",
+    "TransientResult",
+    "simulate",
+]

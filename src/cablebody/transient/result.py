@@ -1,0 +1,208 @@
+"""The result of a transient run: histories of the cable's shape and tension.
+
+Every array is ordered as the statics orders the cable: nodes from the free end (index 0,
+``s = 0``) to the towing point (index ``n``, ``s = L``), elements likewise; angles are
+those of the tangent pointing from the bottom to the top, from +x. The top tension is the
+pull of the towing point on the cable (its magnitude and its horizontal and vertical
+components), which includes the loads on the half element the ship carries directly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from ..case import Case
+    from .settings import SimulationSettings
+
+__all__ = ["SlackEvent", "TransientResult", "settling_time"]
+
+
+@dataclass(frozen=True)
+class SlackEvent:
+    """A crossing of zero tension.
+
+    Attributes
+    ----------
+    time : float
+        When, s.
+    element : int
+        Which element, counted from the free end (0) as in the result arrays.
+    arc_length : float
+        Arc length of that element's mid-point from the free end, m.
+    going_slack : bool
+        True when the tension falls through zero, False when it recovers.
+    """
+
+    time: float
+    element: int
+    arc_length: float
+    going_slack: bool
+
+    def describe(self, elements: int, length: float) -> str:
+        """One line: when, where, which way."""
+        below_top = length - self.arc_length
+        what = "goes slack" if self.going_slack else "is taut again"
+        return (
+            f"the cable {what} at t = {self.time:.6g} s in element {self.element + 1} of "
+            f"{elements} from the free end (s = {self.arc_length:.4g} m, "
+            f"{below_top:.4g} m along the cable from the towing point)"
+        )
+
+
+def settling_time(time: np.ndarray, values: np.ndarray, band: float = 0.01) -> float:
+    """When ``values`` last enters and then stays within ``band`` (relative) of its last value.
+
+    Linear interpolation between the last sample outside the band and the next gives the
+    entry time; 0 if the history never leaves the band.
+
+    Parameters
+    ----------
+    time, values : ndarray, shape (m,)
+    band : float
+        Relative half-width of the band around the final value.
+    """
+    final = values[-1]
+    width = band * abs(final)
+    outside = np.flatnonzero(np.abs(values - final) > width)
+    if outside.size == 0:
+        return float(time[0])
+    last = outside[-1]
+    if last == len(values) - 1:  # pragma: no cover - the final value is inside its band
+        return float(time[-1])
+    t0, t1 = time[last], time[last + 1]
+    d0, d1 = abs(values[last] - final), abs(values[last + 1] - final)
+    fraction = (d0 - width) / (d0 - d1) if d0 != d1 else 1.0
+    return float(t0 + fraction * (t1 - t0))
+
+
+@dataclass(frozen=True)
+class TransientResult:
+    """Histories of a towed cable while the ship changes speed.
+
+    Attributes
+    ----------
+    case : Case
+    settings : SimulationSettings
+        What was run (elements, tolerances, method).
+    time : ndarray, shape (m,), s
+    ship_speed, ship_distance : ndarray, shape (m,), m/s and m
+        Tow speed and distance run since ``t = 0``.
+    angle, angular_rate : ndarray, shape (m, n), rad and rad/s
+        Element angles and their rates, elements from the free end up.
+    tension : ndarray, shape (m, n), N
+        Effective tension at each element's mid-point.
+    x, z : ndarray, shape (m, n + 1), m
+        Node positions in the ship frame (the towing point stays at the tow's ``point``),
+        nodes from the free end up.
+    top_tension_x, top_tension_z : ndarray, shape (m,), N
+        Horizontal and vertical components of the top tension.
+    slack_events : tuple of SlackEvent
+        Zero-tension crossings (only with ``slack = "warn"``; an error stops the run).
+    method : str
+        The ``solve_ivp`` method used.
+    evaluations : dict
+        ``nfev``, ``njev``, ``nlu`` (right-hand sides, Jacobians, LU factorisations).
+    wall_time : float
+        Seconds the integration took (for information; not part of the physics).
+    """
+
+    case: Case
+    settings: SimulationSettings
+    time: np.ndarray
+    ship_speed: np.ndarray
+    ship_distance: np.ndarray
+    angle: np.ndarray
+    angular_rate: np.ndarray
+    tension: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    top_tension_x: np.ndarray
+    top_tension_z: np.ndarray
+    slack_events: tuple[SlackEvent, ...] = ()
+    method: str = ""
+    evaluations: dict[str, int] = field(default_factory=dict)
+    wall_time: float = float("nan")
+
+    # ----------------------------------------------------------------- sizes and axes
+    @property
+    def elements(self) -> int:
+        return self.angle.shape[1]
+
+    @property
+    def node_arc_length(self) -> np.ndarray:
+        """Arc length of each node from the free end, m, shape (n + 1,)."""
+        return np.linspace(0.0, self.case.cable.length, self.elements + 1)
+
+    @property
+    def element_arc_length(self) -> np.ndarray:
+        """Arc length of each element's mid-point from the free end, m, shape (n,)."""
+        nodes = self.node_arc_length
+        return 0.5 * (nodes[:-1] + nodes[1:])
+
+    # ----------------------------------------------------------------- derived histories
+    @property
+    def top_tension(self) -> np.ndarray:
+        """Magnitude of the top tension, N, shape (m,)."""
+        return np.hypot(self.top_tension_x, self.top_tension_z)
+
+    @property
+    def top_angle(self) -> np.ndarray:
+        """Angle of the top tension from the horizontal (statics convention), rad, (m,)."""
+        return np.arctan2(self.top_tension_z, self.top_tension_x)
+
+    @property
+    def x_earth(self) -> np.ndarray:
+        """Node positions along x in the earth frame (origin: the towing point at t = 0)."""
+        return self.x + self.ship_distance[:, None]
+
+    def summary(self) -> dict[str, Any]:
+        """The keys of ``cablebody simulate --json`` (SI: N, rad, s)."""
+        top = self.top_tension
+        return {
+            "final_top_tension": float(top[-1]),
+            "final_top_angle": float(self.top_angle[-1]),
+            "max_top_tension": float(top.max()),
+            "min_top_tension": float(top.min()),
+            "settling_time": settling_time(self.time, top),
+            "end_time": float(self.time[-1]),
+            "elements": self.elements,
+            "method": self.method,
+            "slack_events": len(self.slack_events),
+        }
+
+    # ----------------------------------------------------------------- output
+    def to_dataset(self) -> xr.Dataset:
+        """The histories as an :class:`xarray.Dataset` over time, node and element."""
+        from .dataset import transient_dataset
+
+        return transient_dataset(self)
+
+    def plot_top_tension(self, ax=None, **kwargs):
+        """Top tension against time (:func:`cablebody.plotting.transient.plot_top_tension`)."""
+        from ..plotting.transient import plot_top_tension
+
+        return plot_top_tension(self, ax=ax, **kwargs)
+
+    def plot_angles(self, ax=None, **kwargs):
+        """Element angles against time (:func:`cablebody.plotting.transient.plot_angles`)."""
+        from ..plotting.transient import plot_angles
+
+        return plot_angles(self, ax=ax, **kwargs)
+
+    def plot_snapshots(self, ax=None, **kwargs):
+        """Cable shapes at chosen times (:func:`cablebody.plotting.transient.plot_snapshots`)."""
+        from ..plotting.transient import plot_snapshots
+
+        return plot_snapshots(self, ax=ax, **kwargs)
+
+    def plot(self, **kwargs):
+        """All three on one figure (:func:`cablebody.plotting.transient.transient_figure`)."""
+        from ..plotting.transient import transient_figure
+
+        return transient_figure(self, **kwargs)
