@@ -266,3 +266,12 @@ def test_manoeuvre_examples_read(path):
     assert isinstance(case.tow.speed, (LinearRamp, ParabolicRamp))
     assert path.stem.endswith(case.tow.speed.profile)
     assert case.simulation is not None and case.simulation.end_time >= 1200
+
+
+def test_case_file_integrator_names_are_the_integrator_table():
+    """The models layer lists the integrator names without importing the transient; the
+    two lists must be the same."""
+    from cablebody.settings.simulation import INTEGRATOR_NAMES
+    from cablebody.transient.integrators import INTEGRATORS
+
+    assert set(INTEGRATOR_NAMES) == set(INTEGRATORS)

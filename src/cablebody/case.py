@@ -25,9 +25,9 @@ from .cable import Cable
 from .environment import Fluid
 from .loads import DRAG_LAWS
 from .settings.frequency import FrequencySettings
+from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
-from .transient.profiles import SpeedProfile, TowSpeed, as_profile
-from .transient.settings import SimulationSettings
+from .speed_profiles import SpeedProfile, TowSpeed, as_profile
 from .units import Length
 
 __all__ = [
@@ -68,7 +68,7 @@ class Tow(BaseModel):
     speed : m/s, or a speed profile
         Tow speed (over ground): a plain speed, or a manoeuvre for the transient, e.g.
         ``{ profile = "linear", initial = "0.566 m/s", final = "1.235 m/s", start = "60 s",
-        duration = "120 s" }`` (:mod:`cablebody.transient.profiles`). The statics of a
+        duration = "120 s" }`` (:mod:`cablebody.speed_profiles`). The statics of a
         manoeuvre is at its ``initial_speed``.
     point : (x, z) in m
         Position of the towing point, (0, 0) unless given (at the free surface).

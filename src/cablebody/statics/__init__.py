@@ -61,7 +61,7 @@ def statics(case: Case) -> StaticsResult:
 
 def _tow_speed(case: Case) -> float:
     # A tow speed may be a manoeuvre (transient): the statics is at its initial speed.
-    return float(getattr(case.tow, "initial_speed", case.tow.speed))
+    return case.tow.initial_speed
 
 
 def _two_point(case: Case) -> tuple[Shot, str]:

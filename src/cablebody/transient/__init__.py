@@ -6,9 +6,8 @@ the initial speed (:mod:`.equilibrium`), integrated by scipy's ``solve_ivp``
 :class:`TransientResult` (:mod:`.result`). Theory: ``docs/theory/transient.md``.
 """
 
-from .errors import SlackCableError, SlackWarning, TransientError
-from .integrators import INTEGRATORS
-from .profiles import (
+from ..settings.simulation import SimulationSettings
+from ..speed_profiles import (
     SPEED_PROFILES,
     ConstantSpeed,
     FunctionSpeed,
@@ -17,8 +16,9 @@ from .profiles import (
     SpeedProfile,
     TableSpeed,
 )
+from .errors import SlackCableError, SlackWarning, TransientError
+from .integrators import INTEGRATORS
 from .result import SlackEvent, TransientResult
-from .settings import SimulationSettings
 from .solver import simulate
 
 __all__ = [

@@ -21,9 +21,9 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import brentq
 
+from ..speed_profiles import ConstantSpeed
 from .errors import TransientError
 from .model import LinkedElementModel
-from .profiles import ConstantSpeed
 
 __all__ = ["DiscreteEquilibrium", "discrete_equilibrium", "statics_seed"]
 

@@ -28,8 +28,8 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from ..speed_profiles import SpeedProfile
 from .errors import TransientError
-from .profiles import SpeedProfile, as_profile
 from .tridiagonal import solve_link_tensions
 
 if TYPE_CHECKING:
@@ -129,7 +129,7 @@ class LinkedElementModel:
         node_mass[-1] = half_mass + 0.5 * half_added + body_mass + body_added
         return cls(
             case=case,
-            profile=as_profile(case.tow.speed),
+            profile=case.tow.speed_profile,
             elements=n,
             element_length=length,
             half_mass=half_mass,

@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     import xarray as xr
 
     from ..case import Case
-    from .settings import SimulationSettings
+    from ..settings.simulation import SimulationSettings
 
 __all__ = ["SlackEvent", "TransientResult", "settling_time"]
 

@@ -19,12 +19,12 @@ import numpy as np
 from pydantic import ValidationError
 from scipy.integrate import solve_ivp
 
+from ..settings.simulation import SimulationSettings
 from .equilibrium import discrete_equilibrium, statics_seed
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import integrator
 from .model import LinkedElementModel
 from .result import SlackEvent, TransientResult
-from .settings import SimulationSettings
 
 if TYPE_CHECKING:
     from ..case import Case

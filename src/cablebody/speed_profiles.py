@@ -36,7 +36,7 @@ from pydantic import (
     model_validator,
 )
 
-from ..units import Speed, Time, UnitError, to_si
+from .units import Speed, Time, UnitError, to_si
 
 __all__ = [
     "SPEED_PROFILES",
@@ -154,9 +154,7 @@ class _Ramp(SpeedProfile):
             tau = (t - self.start) / self.duration
             return (self.final - self.initial) * self._shape(tau)[1] / self.duration
         _, slope = self._shape(self._tau(t))
-        return np.where(
-            self._inside(t), (self.final - self.initial) * slope / self.duration, 0.0
-        )
+        return np.where(self._inside(t), (self.final - self.initial) * slope / self.duration, 0.0)
 
     def distance(self, t):
         t = np.asarray(t, float)

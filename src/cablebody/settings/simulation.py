@@ -7,9 +7,12 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ..units import Time
-from .integrators import INTEGRATORS
 
-__all__ = ["SimulationSettings"]
+__all__ = ["INTEGRATOR_NAMES", "SimulationSettings"]
+
+#: The integrators a case may name: the keys of ``transient.integrators.INTEGRATORS``
+#: (a test keeps the two equal; the models layer does not import the transient).
+INTEGRATOR_NAMES = ("RK45", "DOP853", "Radau", "LSODA")
 
 
 class SimulationSettings(BaseModel):
@@ -54,10 +57,10 @@ class SimulationSettings(BaseModel):
     @field_validator("method")
     @classmethod
     def _known_method(cls, value: str) -> str:
-        if value != "auto" and value not in INTEGRATORS:
+        if value != "auto" and value not in INTEGRATOR_NAMES:
             raise ValueError(
                 f"unknown integrator {value!r}; expected 'auto' or one of "
-                f"{', '.join(repr(name) for name in INTEGRATORS)}"
+                f"{', '.join(repr(name) for name in INTEGRATOR_NAMES)}"
             )
         return value
 
