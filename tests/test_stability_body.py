@@ -73,8 +73,7 @@ def test_wind_and_body_axes_give_the_same_equations():
     inertia = rotation @ inertia_tensor(rigid) @ rotation.T
     body_axes = dict(data)
     body_axes["body"] = dict(data["body"])
-    body_axes["body"]["rigid"] = dict(data["body"]["rigid"])
-    body_axes["body"]["rigid"].update(
+    body_axes["body"].update(
         {
             "axes": "body",
             "inertia": {
@@ -97,8 +96,7 @@ def test_mirror_image_has_the_same_roots():
     data = _kite_data()
     mirrored = dict(data)
     mirrored["fluid"] = dict(data["fluid"], current="-30 ft/s")
-    mirrored["body"] = dict(data["body"])
-    mirrored["body"]["rigid"] = dict(data["body"]["rigid"], axis_angle=math.pi - 0.579)
+    mirrored["body"] = dict(data["body"], axis_angle=math.pi - 0.579)
     one = stability(case_from_dict(data), modes=False)
     two = stability(case_from_dict(mirrored), modes=False)
     for family in ("longitudinal", "lateral"):
@@ -116,12 +114,10 @@ def _balloon_in_still_air(attachment: float = 0.0) -> cb.Case:
             "body": {
                 "mass": 2.0,
                 "buoyancy": 50.0,
-                "rigid": {
-                    "inertia": {"xx": 0.3, "yy": 0.5, "zz": 0.7},
-                    "attachment": attachment,
-                    "axis_angle": math.pi / 2,
-                    "buoyancy_centre": 0.2,
-                },
+                "inertia": {"xx": 0.3, "yy": 0.5, "zz": 0.7},
+                "attachment": attachment,
+                "axis_angle": math.pi / 2,
+                "buoyancy_centre": 0.2,
             },
             "tether": {"anchor": [0.0, 0.0]},
             "stability": {"model": "light-cable"},
@@ -171,7 +167,7 @@ def test_compound_pendulum_with_offset_attachment():
 
 def test_a_case_without_rigid_data_is_a_one_line_input_error():
     case = cb.load_case(EXAMPLES / "kite_tethered.toml")
-    with pytest.raises(StabilityInputError, match=r"\[body.rigid\]"):
+    with pytest.raises(StabilityInputError, match=r"inertia"):
         StabilityProblem.from_case(case)
 
 
@@ -188,13 +184,12 @@ def test_a_case_without_rigid_data_is_a_one_line_input_error():
 )
 def test_rigid_body_checks_its_input(change, message):
     data = _kite_data()
-    data["body"] = dict(data["body"])
-    rigid = dict(data["body"]["rigid"])
+    body = dict(data["body"])
     for key, value in change.items():
         if value is None:
-            rigid.pop(key)
+            body.pop(key)
         else:
-            rigid[key] = value
-    data["body"]["rigid"] = rigid
+            body[key] = value
+    data["body"] = body
     with pytest.raises(cb.CaseError, match=message):
         case_from_dict(data, source="kite.toml")

@@ -66,7 +66,7 @@ def test_plot_and_out(tmp_path):
 @pytest.mark.parametrize(
     ("example", "code", "message"),
     [
-        ("kite_tethered.toml", 2, "[body.rigid]"),
+        ("kite_tethered.toml", 2, "inertia"),
         ("chain_catenary.toml", 2, "towed ([tow]) or tethered"),
     ],
 )

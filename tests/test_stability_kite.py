@@ -55,9 +55,9 @@ def kite(speed: float, attachment: float, length: float) -> cb.Case:
     data["fluid"]["current"] = f"{speed} ft/s"
     data["cable"]["length"] = f"{length} ft"
     data["body"].update(drag_coefficient=c_d, lift_coefficient=c_l)
-    rigid = data["body"]["rigid"]
-    rigid.update(attachment=f"{attachment} ft", axis_angle=-THETA0[attachment])
-    rigid["derivatives"].update(C_X_u=-2 * c_d, C_Z_u=-2 * c_l, C_Z_alpha=-4.12 - c_d)
+    body = data["body"]
+    body.update(attachment=f"{attachment} ft", axis_angle=-THETA0[attachment])
+    body["derivatives"].update(C_X_u=-2 * c_d, C_Z_u=-2 * c_l, C_Z_alpha=-4.12 - c_d)
     return case_from_dict(data)
 
 

@@ -41,9 +41,7 @@ def _fixed_body_case():
     g = 9.81
     body["mass"] = HUGE
     body["buoyancy"] = HUGE * g + 2.0  # weight balanced; the kite's lift still flies it
-    rigid = dict(body["rigid"])
-    rigid["inertia"] = {"xx": HUGE, "yy": 1.2 * HUGE, "zz": 2.1 * HUGE}
-    body["rigid"] = rigid
+    body["inertia"] = {"xx": HUGE, "yy": 1.2 * HUGE, "zz": 2.1 * HUGE}
     data["body"] = body
     data["stability"] = {"segments": 1}
     return case_from_dict(data)

@@ -1,11 +1,28 @@
-"""A body at a cable end, as far as the statics needs it: weight, buoyancy, drag and lift."""
+"""A body at a cable end: weight, buoyancy, drag and lift (the statics), added mass (the
+transient), and inertia, geometry and stability derivatives (the stability analysis)."""
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from typing import Literal
 
-from ..units import Area, Force, Mass, Volume
-from .rigid import RigidBody
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
+
+from ..units import Angle, Area, Force, Length, Mass, Volume
+from .derivatives import StabilityDerivatives
+from .rigid import Inertia, RigidBody
+
+#: The fields of a body that only the stability analysis reads (:class:`RigidBody`).
+RIGID_FIELDS = (
+    "inertia",
+    "attachment",
+    "axis_angle",
+    "buoyancy_centre",
+    "span",
+    "chord",
+    "axes",
+    "lengths",
+    "derivatives",
+)
 
 __all__ = ["Body"]
 
@@ -25,8 +42,13 @@ class Body(BaseModel):
     ``added_mass`` (kg) is the fluid's added mass of the body, taken equal in every direction
     of the vertical plane; only the transient uses it (the statics has no accelerations).
 
-    ``rigid`` (``[body.rigid]``): inertia, geometry and stability derivatives, for the
-    stability analysis (:mod:`cablebody.bodies.rigid`).
+    For the stability analysis the body is also a rigid body (:mod:`cablebody.bodies.rigid`
+    explains each quantity): ``inertia`` (``{ xx, yy, zz, xz }`` about the mass centre),
+    ``attachment`` (``R_a``), ``axis_angle``, ``buoyancy_centre`` (``R_B``), the reference
+    ``span`` and ``chord``, the ``axes`` of the inertia and derivatives (``"wind"`` or
+    ``"body"``), ``lengths`` (``"standard"`` or ``"span"``) and the nondimensional
+    ``derivatives`` (a ``[body.derivatives]`` table, ``C_<force>_<variable>``). ``rigid`` is
+    that rigid body, or None when ``inertia`` is not given.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -41,7 +63,16 @@ class Body(BaseModel):
     lift_coefficient: float | None = Field(default=None, allow_inf_nan=False)
     reference_area: Area | None = Field(default=None, gt=0)
     added_mass: Mass | None = Field(default=None, ge=0)
-    rigid: RigidBody | None = None
+    inertia: Inertia | None = None
+    attachment: Length | None = Field(default=None, ge=0)
+    axis_angle: Angle | None = None
+    buoyancy_centre: Length = 0.0
+    span: Length | None = Field(default=None, gt=0)
+    chord: Length | None = Field(default=None, gt=0)
+    axes: Literal["wind", "body"] = "wind"
+    lengths: Literal["standard", "span"] = "standard"
+    derivatives: StabilityDerivatives = StabilityDerivatives()
+    _rigid: RigidBody | None = PrivateAttr(default=None)
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -56,7 +87,37 @@ class Body(BaseModel):
         uses_area = self.drag_coefficient is not None or self.lift_coefficient is not None
         if uses_area and self.reference_area is None:
             raise ValueError("the body's force coefficients need a 'reference_area'")
+        self._rigid = self._rigid_body()
         return self
+
+    def _rigid_body(self) -> RigidBody | None:
+        needed = {
+            "inertia": self.inertia,
+            "attachment": self.attachment,
+            "axis_angle": self.axis_angle,
+        }
+        if all(value is None for value in needed.values()):
+            if self.derivatives.nonzero():
+                raise ValueError(
+                    "the body's stability derivatives need its 'inertia', 'attachment' "
+                    "and 'axis_angle' too"
+                )
+            return None
+        missing = [name for name, value in needed.items() if value is None]
+        if missing:
+            raise ValueError(
+                f"the body's stability data need {', '.join(repr(m) for m in missing)} too "
+                "(inertia, attachment and axis_angle go together)"
+            )
+        try:
+            return RigidBody(**{name: getattr(self, name) for name in RIGID_FIELDS})
+        except ValidationError as error:
+            raise ValueError(error.errors()[0]["msg"].removeprefix("Value error, ")) from None
+
+    @property
+    def rigid(self) -> RigidBody | None:
+        """The body as a rigid body for the stability analysis (None without ``inertia``)."""
+        return self._rigid
 
     def weight_in_air(self, gravity: float) -> float:
         """Weight, N (0 if neither mass nor weight is given)."""

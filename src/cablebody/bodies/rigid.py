@@ -3,7 +3,8 @@ r"""The body as a rigid body, for the stability analysis (DeLaurier CR-2021 chap
 The statics sees a body as a point carrying weight, buoyancy, drag and lift
 (:class:`~cablebody.bodies.Body`); the stability analysis also needs its inertia, where the
 cable and the buoyancy act on it, how it is oriented, and how the fluid force changes when
-it moves: the ``[body.rigid]`` section of a case file.
+it moves: the rigid-body keys of a case file's ``[body]`` and its ``[body.derivatives]``
+table (:class:`~cablebody.bodies.Body` holds them and builds this model).
 
 Geometry (DeLaurier's model, CR-2021 section 2.1): the body is symmetric about its x-z
 plane; the cable is pinned at the *attachment point*, a distance ``attachment`` (``R_a``)
@@ -28,7 +29,8 @@ Appendix).
 
 Example (a case file)::
 
-    [body.rigid]
+    [body]
+    mass = "0.02 slug"
     inertia = { xx = "2.57e-2 slug*ft^2", yy = "2.99e-2 slug*ft^2",
                 zz = "5.50e-2 slug*ft^2", xz = "-0.177e-2 slug*ft^2" }
     attachment = "1.09 ft"
@@ -36,7 +38,7 @@ Example (a case file)::
     span = "49 in"
     chord = "10.15 in"
 
-    [body.rigid.derivatives]
+    [body.derivatives]
     C_Z_alpha = -4.2
     C_m_q = -17.1
     C_Y_beta = -0.75

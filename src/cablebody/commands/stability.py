@@ -179,7 +179,7 @@ def command(
     Prints, for the longitudinal and the lateral family, every root lambda (perturbations
     ~ exp(lambda t)) found in the region of the complex plane, with frequency, damping
     ratio, DeLaurier's lambda b/(2U) and the time to double or halve; the case needs a
-    [body.rigid] section (inertia, attachment point, stability derivatives).
+    rigid-body data in [body] (inertia, attachment, axis_angle) and [body.derivatives].
     """
     from ..stability import stability
     from ..stability.critical import critical_length as find_critical_length

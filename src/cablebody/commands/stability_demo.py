@@ -1,6 +1,6 @@
 """The demo report's stability section (listed in ``commands.demo.SECTIONS``).
 
-Runs every embedded case whose body has ``[body.rigid]`` data: the roots of both families
+Runs every embedded case whose body has rigid-body data: the roots of both families
 (DeLaurier's zero curves with the roots found), the lateral root locus over the cable
 length, the real part against the length with the critical length marked (CR-2021 Fig.
 13), and, for DeLaurier's kite, his theoretical critical lengths beside ours.
@@ -109,7 +109,7 @@ def stability_section(directory: Path, names: Sequence[str]):
                 "derivatives reconstructed (docs/theory/stability.md section 8)."
             )
     if len(lines) == 2:
-        lines.append("No embedded case has a [body.rigid] section.")
+        lines.append("No embedded case has a body with rigid-body data (inertia, derivatives).")
     lines.append("")
     lines.extend(f"![{path.stem}]({path.name})" for path in figures)
     return SectionResult("stability", summaries, "\n".join(lines), tuple(figures), tuple(failures))

@@ -157,8 +157,9 @@ def linear_body(result: StaticsResult) -> BodyEquations:
     Raises
     ------
     StabilityError
-        If the case has no body, no ``[body.rigid]`` data, no mass, or the derivatives need
-        a reference area the body does not have.
+        If the case has no body, no rigid-body data (``inertia``, ``attachment``,
+        ``axis_angle``), no mass, or the derivatives need a reference area the body does
+        not have.
     """
     case = result.case
     end = body_end(result)
@@ -169,7 +170,8 @@ def linear_body(result: StaticsResult) -> BodyEquations:
     if rigid is None:
         raise StabilityInputError(
             "the stability analysis needs the body's inertia, attachment point and "
-            "stability derivatives: add a [body.rigid] section (cablebody.bodies.rigid)"
+            "stability derivatives: add inertia, attachment, axis_angle and a "
+            "[body.derivatives] table to [body] (cablebody.bodies.rigid)"
         )
     fluid = case.fluid
     mass = body.weight_in_air(fluid.gravity) / fluid.gravity

@@ -35,7 +35,8 @@ def stability(
     Parameters
     ----------
     case : Case
-        With a ``[body]`` carrying ``[body.rigid]`` data; ``[stability]`` settings optional.
+        With a ``[body]`` carrying rigid-body data (inertia, attachment, derivatives);
+        ``[stability]`` settings optional.
     region : Region, optional
         Where to look, 1/s (default: the settings' region or one from the system's time
         scales, ``StabilityProblem.default_region``).
