@@ -121,14 +121,16 @@ def test_five_or_six_elements_against_a_hundred(hundred_elements, elements):
 # ------------------------------------------------------------------ tolerance, integrator
 @pytest.fixture(scope="module")
 def tight_history():
-    return top_tension_history(8, rtol=1e-10)
+    # Radau at 1e-9 (1 s); at 1e-10 it takes a minute for a history no more useful here.
+    return top_tension_history(8, rtol=1e-9)
 
 
 @pytest.mark.parametrize("method, rtol", [("Radau", 1e-6), ("Radau", 1e-8), ("LSODA", 1e-8),
                                           ("RK45", 1e-7), ("DOP853", 1e-8)])
 def test_response_is_independent_of_the_integrator(tight_history, method, rtol):
-    """Each integrator at its tolerance against Radau at 1e-10: within 30 rtol of the
-    tension (the global error of an error-controlled run is a modest multiple of rtol)."""
+    """Each integrator at its tolerance against Radau at 1e-9: within 30 rtol of the
+    tension (the global error of an error-controlled run is a modest multiple of rtol; the
+    reference's own error, a few 1e-9, is well inside the tightest bound, 3e-7)."""
     case = cb.load_case(HA_LINEAR)
     if method in ("RK45", "DOP853"):  # explicit: the drag damping bounds the step anyway
         case = case.replace({"simulation.end_time": "400 s"})
