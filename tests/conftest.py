@@ -66,7 +66,10 @@ def net_force_on_cable(result) -> np.ndarray:
                         )
                     )
                 )
-    points = sorted(points) or None
+    # quad wants break points strictly inside the interval (one at an end spoils it).
+    margin = 1e-9 * length
+    inside = [p for p in points if result.length_on_seabed + margin < p < length - margin]
+    points = sorted(inside) or None
     integrated = np.array(
         [
             quad(

@@ -23,7 +23,8 @@ from cablebody.cli import app
 
 from conftest import EXAMPLES, net_force_on_cable
 
-EXAMPLE_FILES = sorted(EXAMPLES.glob("*.toml"))
+# Sweep files (examples/sweep_*.toml) are not cases: tests/test_sweep.py checks them.
+EXAMPLE_FILES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("sweep_"))
 # The stationary Hopland cases (the manoeuvres, hopland_*_{linear,parabolic}.toml, are
 # checked by tests/test_transient_validation.py; here only their statics runs).
 HOPLAND_FILES = [p for p in EXAMPLE_FILES if re.fullmatch(r"hopland_(LA|HA)_[0-9.]+\.toml", p.name)]

@@ -21,6 +21,7 @@ from .environment import CurrentProfile, Fluid
 from .frequency import frequency_response as frequency_response  # the verb (Breslin)
 from .stability import StabilityError, StabilityResult, critical_length, root_locus
 from .statics import StaticsError, StaticsResult
+from .sweep import sweep as sweep  # the verb: one analysis over many cases
 from .transient import simulate as simulate  # the verb (Vaz & Patel)
 
 try:
@@ -47,4 +48,5 @@ __all__ = [
     "simulate",
     "stability",
     "statics",
+    "sweep",
 ]

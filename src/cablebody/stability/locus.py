@@ -11,7 +11,6 @@ marked entry (NaN and its message), not a crashed sweep.
 from __future__ import annotations
 
 import math
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -158,12 +157,12 @@ def _number(case: Case, parameter: str, value) -> float:
     return float(node)
 
 
-def _progress(items, show: bool, description: str):
+def _progress(items, show: bool, description: str, total: int | None = None):
     if not show:
         return items
     from tqdm import tqdm
 
-    return tqdm(items, desc=description, unit="case")
+    return tqdm(items, desc=description, unit="case", total=total)
 
 
 def _map_point(job):
@@ -192,6 +191,7 @@ def stability_map(
     region: Region | None = None,
     workers: int = 1,
     progress: bool = True,
+    executor=None,
 ):
     """Stable / unstable and the margin of each family over a grid of two parameters.
 
@@ -207,6 +207,9 @@ def stability_map(
         Processes (1: in this process).
     progress : bool
         Show a progress bar (tqdm).
+    executor : str or cablebody.sweep.Executor, optional
+        Where the points run (:data:`cablebody.sweep.EXECUTORS`: ``"serial"``,
+        ``"processes"``, ``"dask"``); default serial for one worker, else processes.
 
     Returns
     -------
@@ -224,14 +227,17 @@ def stability_map(
         region = StabilityProblem.from_case(case).region
     jobs = [(case, x_path, xv, y_path, yv, region, families) for xv in x_values for yv in y_values]
     description = f"stability map {x_path} x {y_path}"
-    if workers > 1:
-        with ProcessPoolExecutor(max_workers=int(workers)) as pool:
-            chunk = max(1, len(jobs) // (8 * int(workers)))
-            results = list(
-                _progress(pool.map(_map_point, jobs, chunksize=chunk), progress, description)
-            )
-    else:
-        results = [_map_point(job) for job in _progress(jobs, progress, description)]
+    # The points run on the sweep's executors (cablebody.sweep), the one way to run many
+    # cases; imported here because the sweep sits above the analyses.
+    from ..sweep.executors import make_executor
+
+    runner = make_executor(executor or ("processes" if workers > 1 else "serial"), workers)
+    results: list = [None] * len(jobs)
+    arrivals = _progress(
+        runner.map(_map_point, dict(enumerate(jobs))), progress, description, total=len(jobs)
+    )
+    for index, result in arrivals:
+        results[index] = result
     shape = (len(x_values), len(y_values))
     data = {}
     for name in families:

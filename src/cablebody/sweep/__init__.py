@@ -1,0 +1,45 @@
+"""Parametric sweeps: one analysis over a grid or a list of case parameters.
+
+:func:`sweep` changes the case at each point (any field by its dotted path, units
+allowed), runs an analysis (:data:`ANALYSES`: statics, stability, frequency, transient),
+reads the chosen outputs and returns an :class:`xarray.Dataset` with one dimension per
+parameter. The points run on an executor (:data:`EXECUTORS`: serial, local processes,
+Dask), are checkpointed one file each as they arrive, and a failed point is NaN with its
+message. Guide: docs/sweep.md.
+"""
+
+from __future__ import annotations
+
+from .checkpoint import Checkpoint, PointRecord
+from .dataset import failures, sweep_dataset
+from .executors import (
+    EXECUTORS,
+    DaskExecutor,
+    Executor,
+    ProcessExecutor,
+    SerialExecutor,
+    make_executor,
+)
+from .grid import SweepGrid
+from .outputs import ANALYSES, Analysis, Output, analysis_named
+from .run import prepare, sweep
+
+__all__ = [
+    "ANALYSES",
+    "EXECUTORS",
+    "Analysis",
+    "Checkpoint",
+    "DaskExecutor",
+    "Executor",
+    "Output",
+    "PointRecord",
+    "ProcessExecutor",
+    "SerialExecutor",
+    "SweepGrid",
+    "analysis_named",
+    "failures",
+    "make_executor",
+    "prepare",
+    "sweep",
+    "sweep_dataset",
+]

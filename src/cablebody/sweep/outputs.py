@@ -1,0 +1,262 @@
+"""What a sweep computes at each point: an analysis and the outputs read from its result.
+
+Each analysis is a name in :data:`ANALYSES`: a function ``run(case, options)`` giving the
+analysis's result, and a table of outputs, each a small function of that result giving
+one float (SI) with its units. ``cb.sweep(..., analysis="statics", outputs=["layback"])``
+looks both up by name; an unknown name is a :class:`~cablebody.case.CaseError` before
+any point is computed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..case import CaseError
+
+__all__ = ["ANALYSES", "Analysis", "Output", "analysis_named", "angular_frequency"]
+
+
+@dataclass(frozen=True)
+class Output:
+    """One number read from an analysis result.
+
+    Attributes
+    ----------
+    read : callable
+        ``read(result, options) -> float`` (SI).
+    units : str
+    long_name : str
+    """
+
+    read: Callable[[Any, Mapping[str, Any]], float]
+    units: str
+    long_name: str
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """An analysis a sweep can run at each point, and the outputs it offers.
+
+    Attributes
+    ----------
+    name : str
+    run : callable
+        ``run(case, options) -> result``; raises on failure (the point becomes NaN).
+    outputs : dict of str to Output
+    failures : tuple of exception types
+        What counts as a failed point (anything else is a defect and is raised).
+    """
+
+    name: str
+    run: Callable[[Any, Mapping[str, Any]], Any]
+    outputs: Mapping[str, Output]
+    failures: tuple[type[BaseException], ...] = field(default=(ArithmeticError, ValueError))
+
+    def check_outputs(self, names) -> tuple[str, ...]:
+        """The names, checked against :attr:`outputs` (CaseError on an unknown one)."""
+        names = tuple(names) if names else tuple(self.outputs)
+        for name in names:
+            if name not in self.outputs:
+                raise CaseError(
+                    f"outputs: {name!r} is not an output of the {self.name} analysis "
+                    f"(one of {', '.join(self.outputs)})"
+                )
+        return names
+
+
+# --- statics -----------------------------------------------------------------------------
+
+def _run_statics(case, options):
+    from ..statics import statics
+
+    return statics(case)
+
+
+def _summary(key: str):
+    def read(result, options) -> float:
+        return float(result.summary().get(key, math.nan))
+
+    return read
+
+
+_STATICS = {
+    "top_tension": Output(_summary("top_tension"), "N", "effective tension at the top end"),
+    "top_angle": Output(_summary("top_angle"), "rad", "cable angle at the top end"),
+    "bottom_tension": Output(_summary("bottom_tension"), "N", "tension at the bottom end"),
+    "bottom_angle": Output(_summary("bottom_angle"), "rad", "cable angle at the bottom end"),
+    "layback": Output(_summary("layback"), "m", "horizontal distance bottom to top"),
+    "depth": Output(_summary("depth"), "m", "vertical distance bottom to top"),
+    "length_on_seabed": Output(
+        lambda r, o: float(getattr(r, "length_on_seabed", math.nan)), "m", "length on the seabed"
+    ),
+}
+
+
+# --- stability ---------------------------------------------------------------------------
+
+def _run_stability(case, options):
+    from ..stability import stability
+
+    return stability(case, modes=False, region=options.get("region"))
+
+
+def _least_damped(family: str, attribute: str):
+    def read(result, options) -> float:
+        root = result.family(family).least_damped
+        return math.nan if root is None else float(getattr(root, attribute))
+
+    return read
+
+
+def _stable(family: str):
+    def read(result, options) -> float:
+        return float(result.family(family).stable)
+
+    return read
+
+
+def _critical_length(family: str):
+    def read(result, options) -> float:
+        point = result.critical_length(family=family)
+        return math.nan if point.value is None else float(point.value)
+
+    return read
+
+
+_STABILITY: dict[str, Output] = {}
+for _family in ("longitudinal", "lateral"):
+    _STABILITY.update(
+        {
+            f"critical_length_{_family}": Output(
+                _critical_length(_family), "m", f"critical cable length, {_family} family"
+            ),
+            f"real_{_family}": Output(
+                _least_damped(_family, "real"), "1/s",
+                f"real part of the least-damped {_family} root (negative: stable)",
+            ),
+            f"imag_{_family}": Output(
+                _least_damped(_family, "imag"), "rad/s",
+                f"imaginary part of the least-damped {_family} root",
+            ),
+            f"damping_ratio_{_family}": Output(
+                _least_damped(_family, "damping_ratio"), "",
+                f"damping ratio of the least-damped {_family} root",
+            ),
+            f"stable_{_family}": Output(
+                _stable(_family), "", f"{_family} family stable (1) or not (0)"
+            ),
+        }
+    )
+_STABILITY["critical_length"] = Output(
+    _critical_length("lateral"), "m", "critical cable length, lateral family"
+)
+
+
+# --- frequency response ------------------------------------------------------------------
+
+def _run_frequency(case, options):
+    from ..frequency import frequency_response
+
+    omega = options.get("frequency")
+    if omega is None:
+        raise CaseError('frequency: give the frequency of the outputs, e.g. "0.84 rad/s"')
+    return frequency_response(case, omega=[angular_frequency(omega)])
+
+
+def angular_frequency(value) -> float:
+    """``"0.84 rad/s"``, ``"0.1 Hz"``, ``"10 s"`` (a period) or a number (rad/s) as rad/s."""
+    from ..units import registry
+
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    text = str(value)
+    try:
+        quantity = registry().Quantity(text.strip())
+    except Exception:
+        raise CaseError(f"frequency: expected rad/s, Hz or a period in s, got {text!r}") from None
+    if quantity.check("[time]"):
+        return 2 * math.pi / float(quantity.to("s").magnitude)
+    if quantity.check("1/[time]"):
+        unit = str(quantity.units)
+        magnitude = float(quantity.to("1/s").magnitude)
+        return 2 * math.pi * magnitude if "hertz" in unit else magnitude
+    raise CaseError(f"frequency: expected rad/s, Hz or a period in s, got {text!r}")
+
+
+_COMPONENTS = {"dX_dxdot": (0, 0), "dX_dzdot": (0, 1), "dZ_dxdot": (1, 0), "dZ_dzdot": (1, 1)}
+
+
+def _operator(row: int, column: int, part: str):
+    def read(result, options) -> float:
+        value = complex(result.velocity_operators[0, row, column])
+        return {"real": value.real, "imag": value.imag, "abs": abs(value)}[part]
+
+    return read
+
+
+_FREQUENCY = {
+    f"{name}_{part}": Output(
+        _operator(row, column, part), "N s/m",
+        f"{part} of the force-velocity operator {name} at the sweep's frequency",
+    )
+    for name, (row, column) in _COMPONENTS.items()
+    for part in ("real", "imag", "abs")
+}
+
+
+# --- transient ---------------------------------------------------------------------------
+
+def _run_transient(case, options):
+    from ..transient import simulate
+
+    return simulate(case, progress=False)
+
+
+_TRANSIENT = {
+    "max_top_tension": Output(_summary("max_top_tension"), "N", "largest top tension"),
+    "min_top_tension": Output(_summary("min_top_tension"), "N", "smallest top tension"),
+    "final_top_tension": Output(_summary("final_top_tension"), "N", "final top tension"),
+    "final_top_angle": Output(_summary("final_top_angle"), "rad", "final top angle"),
+    "settling_time": Output(
+        _summary("settling_time"), "s", "time the top tension stays within 1 % of its final value"
+    ),
+}
+
+
+def _failures():
+    from ..linear.errors import LinearisationError
+    from ..stability.errors import StabilityError
+    from ..statics.errors import StaticsError
+    from ..transient.errors import TransientError
+
+    return (CaseError, StaticsError, StabilityError, LinearisationError, TransientError,
+            ArithmeticError, ValueError)
+
+
+def _table() -> dict[str, Analysis]:
+    failures = _failures()
+    return {
+        "statics": Analysis("statics", _run_statics, _STATICS, failures),
+        "stability": Analysis("stability", _run_stability, _STABILITY, failures),
+        "frequency": Analysis("frequency", _run_frequency, _FREQUENCY, failures),
+        "transient": Analysis("transient", _run_transient, _TRANSIENT, failures),
+    }
+
+
+#: The analyses a sweep can run, by name.
+ANALYSES: dict[str, Analysis] = _table()
+
+
+def analysis_named(analysis: str | Analysis) -> Analysis:
+    """The :class:`Analysis` of a name (or the analysis itself); CaseError if unknown."""
+    if isinstance(analysis, Analysis):
+        return analysis
+    try:
+        return ANALYSES[analysis]
+    except KeyError:
+        raise CaseError(
+            f"analysis: {analysis!r} is not one of {', '.join(ANALYSES)}"
+        ) from None
