@@ -13,7 +13,7 @@ import math
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Annotated, Any, NoReturn
 
 import typer
 
@@ -23,12 +23,25 @@ __all__ = [
     "EXIT_ANALYSIS_FAILED",
     "EXIT_BAD_INPUT",
     "EXIT_CODES_HELP",
+    "CaseFileArgument",
+    "NetcdfOption",
     "fail",
     "load_case_or_fail",
     "one_line_errors",
     "print_json",
     "writing",
 ]
+
+#: The case-file argument every analysis command takes.
+CaseFileArgument = Annotated[
+    Path, typer.Argument(metavar="CASE.toml", help="The case file (TOML).", show_default=False)
+]
+#: ``--out FILE.nc``: the result as a NetCDF Dataset.
+NetcdfOption = Annotated[
+    Path | None,
+    typer.Option("--out", metavar="FILE.nc", help="Save the result as a NetCDF Dataset."),
+]
+
 
 #: The analysis ran but found no answer (no equilibrium, slack cable, no convergence).
 EXIT_ANALYSIS_FAILED = 1

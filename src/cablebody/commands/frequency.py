@@ -10,6 +10,8 @@ import typer
 
 from .common import (
     EXIT_ANALYSIS_FAILED,
+    CaseFileArgument,
+    NetcdfOption,
     fail,
     load_case_or_fail,
     one_line_errors,
@@ -56,9 +58,7 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
 
 
 def command(
-    case_file: Annotated[
-        Path, typer.Argument(metavar="CASE.toml", help="The case file (TOML).", show_default=False)
-    ],
+    case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
         typer.Option(
@@ -77,10 +77,7 @@ def command(
             "and the RAOs into DIR.",
         ),
     ] = None,
-    out: Annotated[
-        Path | None,
-        typer.Option("--out", metavar="FILE.nc", help="Save the result as a NetCDF Dataset."),
-    ] = None,
+    out: NetcdfOption = None,
 ) -> None:
     """Frequency response of the cable in CASE.toml (its [frequency] section): Breslin's
     force operators and, with a [buoy], the buoy's RAOs and natural frequencies."""

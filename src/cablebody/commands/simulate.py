@@ -12,6 +12,8 @@ import typer
 from .common import (
     EXIT_ANALYSIS_FAILED,
     EXIT_BAD_INPUT,
+    CaseFileArgument,
+    NetcdfOption,
     fail,
     load_case_or_fail,
     one_line_errors,
@@ -90,13 +92,8 @@ def _transient_errors(source: Path) -> Iterator[None]:
 
 
 def command(
-    case_file: Annotated[
-        Path, typer.Argument(metavar="CASE.toml", help="The case file (TOML).", show_default=False)
-    ],
-    out: Annotated[
-        Path | None,
-        typer.Option("--out", metavar="FILE.nc", help="Save the histories as a NetCDF Dataset."),
-    ] = None,
+    case_file: CaseFileArgument,
+    out: NetcdfOption = None,
     plot: Annotated[
         Path | None,
         typer.Option(
@@ -124,18 +121,26 @@ def command(
     ] = False,
     elements: Annotated[
         int | None,
-        typer.Option("--elements", min=1, help="Override [simulation] elements.",
-                     show_default=False),
+        typer.Option(
+            "--elements", min=1, help="Override [simulation] elements.", show_default=False
+        ),
     ] = None,
     end_time: Annotated[
         str | None,
-        typer.Option("--end-time", metavar="TIME", help='Override [simulation] end_time ("900 s").',
-                     show_default=False),
+        typer.Option(
+            "--end-time",
+            metavar="TIME",
+            help='Override [simulation] end_time ("900 s").',
+            show_default=False,
+        ),
     ] = None,
     method: Annotated[
         str | None,
-        typer.Option("--method", help="Override [simulation] method (RK45, DOP853, Radau, LSODA).",
-                     show_default=False),
+        typer.Option(
+            "--method",
+            help="Override [simulation] method (RK45, DOP853, Radau, LSODA).",
+            show_default=False,
+        ),
     ] = None,
 ) -> None:
     """Transient of the towed cable in CASE.toml while the ship changes speed.

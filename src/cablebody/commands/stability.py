@@ -14,6 +14,8 @@ import typer
 from .common import (
     EXIT_ANALYSIS_FAILED,
     EXIT_BAD_INPUT,
+    CaseFileArgument,
+    NetcdfOption,
     fail,
     load_case_or_fail,
     one_line_errors,
@@ -146,9 +148,7 @@ def write_plots(result: StabilityResult, directory: Path, critical: dict | None 
 
 
 def command(
-    case_file: Annotated[
-        Path, typer.Argument(metavar="CASE.toml", help="The case file (TOML).", show_default=False)
-    ],
+    case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
         typer.Option("--json", help="Print the roots as JSON (1/s, Hz) instead of the table."),
@@ -169,10 +169,7 @@ def command(
             "length (critical length marked), and mode shapes into DIR.",
         ),
     ] = None,
-    out: Annotated[
-        Path | None,
-        typer.Option("--out", metavar="FILE.nc", help="Save the roots as a NetCDF Dataset."),
-    ] = None,
+    out: NetcdfOption = None,
 ) -> None:
     """Stability roots of the towed or tethered body in CASE.toml (DeLaurier's theory).
 

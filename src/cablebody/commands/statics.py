@@ -9,7 +9,14 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from ..plotting.statics import end_names
-from .common import load_case_or_fail, one_line_errors, print_json, writing
+from .common import (
+    CaseFileArgument,
+    NetcdfOption,
+    load_case_or_fail,
+    one_line_errors,
+    print_json,
+    writing,
+)
 
 if TYPE_CHECKING:
     from ..statics.result import StaticsResult
@@ -53,9 +60,7 @@ def format_summary(result: StaticsResult, source: str | Path) -> str:
 
 
 def command(
-    case_file: Annotated[
-        Path, typer.Argument(metavar="CASE.toml", help="The case file (TOML).", show_default=False)
-    ],
+    case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
         typer.Option(
@@ -70,10 +75,7 @@ def command(
             help="Draw the shape coloured by tension, and tension and angle along the cable.",
         ),
     ] = None,
-    out: Annotated[
-        Path | None,
-        typer.Option("--out", metavar="FILE.nc", help="Save the result as a NetCDF Dataset."),
-    ] = None,
+    out: NetcdfOption = None,
 ) -> None:
     """Equilibrium shape and tension of the cable in CASE.toml.
 

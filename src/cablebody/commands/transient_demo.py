@@ -60,7 +60,9 @@ def transient_section(directory: Path, names: Sequence[str]):
         message = " ".join(str(error).split())
         lines.append(f"* {name}: failed: {message}")
         return SectionResult(
-            "transient", {name: {"error": message}}, "\n".join(lines),
+            "transient",
+            {name: {"error": message}},
+            "\n".join(lines),
             failures=(f"{name}: simulate failed: {message}",),
         )
     summary: dict[str, Any] = run.summary()
@@ -93,6 +95,4 @@ def transient_section(directory: Path, names: Sequence[str]):
         "",
         *(f"![{path.stem}]({path.name})" for path in figures),
     ]
-    return SectionResult(
-        "transient", {name: summary}, "\n".join(lines), tuple(figures)
-    )
+    return SectionResult("transient", {name: summary}, "\n".join(lines), tuple(figures))

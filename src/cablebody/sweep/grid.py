@@ -1,7 +1,7 @@
 """The points of a sweep: a full grid over some case parameters, or an explicit list.
 
 A parameter is a dotted case path (``"cable.length"``, ``"tow.speed"``,
-``"body.rigid.derivatives.C_n_p"``) and its values may carry units (``"300 m"``). Every
+``"body.derivatives.C_n_p"``) and its values may carry units (``"300 m"``). Every
 value is checked against the case when the grid is built, so that an unknown path or a
 value of the wrong dimension is one :class:`~cablebody.case.CaseError` before any work.
 """
