@@ -391,3 +391,60 @@ def test_wall_tension_option_is_breslins_table_1(plane):
     assert abs(got / expected - 1) < 1e-10
     default = table_2.end_impedance(lam, plane=plane, segments=2)[0][index]
     assert abs(default / expected - 1) > 0.01
+
+
+# --------------------------------------------------------------------------- transfer kernels
+# The fast 2 x 2 exponential and the small thin QR of linear/transfer.py against scipy's
+# Pade expm and numpy's Householder QR (independent implementations).
+_TWO_BY_TWO = {
+    "random": np.array([[0.3 + 1.2j, -0.7 + 0.1j], [2.1 - 0.4j, -0.5 + 0.9j]]),
+    "defective": np.array([[0.4 + 0.2j, 1.0], [0.0, 0.4 + 0.2j]]),  # one Jordan block
+    "nilpotent": np.array([[0.0, 3.0], [0.0, 0.0]]),  # a cable segment at lambda = 0
+    "nearly-defective": np.array([[1e-6, 1.0], [1e-9, -1e-6]]),
+    "spread-20": np.array([[0.0, 1.0], [100.0, 0.0]]),  # eigenvalues +-10: 3 pieces
+}
+
+
+@pytest.mark.parametrize("name", list(_TWO_BY_TWO))
+def test_closed_form_2x2_exponential_is_expm(name):
+    from scipy.linalg import expm
+
+    from cablebody.linear.transfer import _expm_pieces_2x2, _expm_pieces_general
+
+    matrix = _TWO_BY_TWO[name]
+    stack = matrix[None, None]
+    out, pieces = _expm_pieces_2x2(stack)
+    _, expected_pieces = _expm_pieces_general(stack)
+    assert np.array_equal(pieces, expected_pieces)
+    # scipy's Pade approximant itself is good to about 1e-13 here (spread-20: 1.2e-13)
+    assert _relative(out[0, 0], expm(matrix / pieces[0])) < 1e-12
+    assert _relative(np.linalg.matrix_power(out[0, 0], int(pieces[0])), expm(matrix)) < 1e-12
+
+
+def test_closed_form_2x2_exponential_of_a_string_segment():
+    """``[[0, 1], [k^2, 0]]`` over ``h``: ``[[cosh kh, sinh kh / k], [k sinh kh, cosh kh]]``."""
+    from cablebody.linear.transfer import _expm_pieces_2x2
+
+    k, h = 10.0, 1.0
+    out, pieces = _expm_pieces_2x2(np.array([[[[0.0, h], [k * k * h, 0.0]]]]))
+    x = k * h / pieces[0]  # 20 / 8 rounded up: 3 pieces
+    exact = np.array([[np.cosh(x), np.sinh(x) / k], [k * np.sinh(x), np.cosh(x)]])
+    assert pieces[0] == 3
+    assert _relative(out[0, 0], exact) < 1e-15
+
+
+@pytest.mark.parametrize("k", [1, 2])
+def test_small_thin_qr(k):
+    from cablebody.linear.transfer import _qr
+
+    rng = np.random.default_rng(4)
+    a = rng.normal(size=(7, 4, k)) + 1j * rng.normal(size=(7, 4, k))
+    a[0, :, -1] = a[0, :, 0] * (1 + 1e-6)  # nearly dependent columns
+    q, r = _qr(a)
+    assert _relative(q @ r, a) < 1e-14
+    eye = np.broadcast_to(np.eye(k), (7, k, k))
+    assert np.max(np.abs(np.swapaxes(q.conj(), -1, -2) @ q - eye)) < 1e-12
+    assert np.all(np.tril(r, -1) == 0) and np.all(np.diagonal(r, axis1=-2, axis2=-1).real > 0)
+    # The same subspace and |det R| as Householder's QR.
+    _, r_householder = np.linalg.qr(a)
+    assert _relative(np.abs(np.linalg.det(r)), np.abs(np.linalg.det(r_householder))) < 1e-12

@@ -4,8 +4,9 @@ Two ways to go from one end to the other (docs/theory/linear_cable.md, section 5
 
 * **segments** (DeLaurier TN 68): constant coefficients per segment, so the transfer over
   a segment of length ``h`` is exactly ``expm(A h)``; evaluated for all growth rates at
-  once by eigen-decomposition, with :func:`scipy.linalg.expm` wherever the eigenvectors
-  are ill-conditioned (a defective matrix, e.g. at ``lambda = 0``);
+  once, in closed form for the 2 x 2 lateral state and by eigen-decomposition in the
+  plane, with :func:`scipy.linalg.expm` wherever the eigenvectors are ill-conditioned (a
+  defective matrix, e.g. at ``lambda = 0``);
 * **ode**: the variable-coefficient ODE ``y' = A(s, lambda) y`` integrated along the dense
   equilibrium by :func:`scipy.integrate.solve_ivp` (DOP853, complex states, all growth
   rates in one system) to a tolerance.
@@ -148,6 +149,40 @@ _MAX_GROWTH_SPREAD = 8.0
 
 
 def _expm_pieces(exponents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``expm(M / p)`` and ``p`` (see :func:`_expm_pieces_general`); closed form for 2 x 2."""
+    if exponents.shape[-1] == 2:
+        return _expm_pieces_2x2(exponents)
+    return _expm_pieces_general(exponents)
+
+
+def _expm_pieces_2x2(exponents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The 2 x 2 case in closed form: for ``B`` with eigenvalues ``t +- d``,
+    ``expm(B) = e^t [cosh d I + (sinh d / d)(B - t I)]``, an entire function of ``d^2``
+    (so exact at a defective ``B`` too, where the eigen-decomposition is not)."""
+    b11, b12 = exponents[..., 0, 0], exponents[..., 0, 1]
+    b21, b22 = exponents[..., 1, 0], exponents[..., 1, 1]
+    mean = 0.5 * (b11 + b22)
+    half = 0.5 * (b11 - b22)
+    root = np.sqrt(half * half + b12 * b21)
+    spread = 2.0 * np.abs(root.real)
+    spread = np.where(np.isfinite(spread), spread, 0.0)
+    pieces = np.maximum(np.ceil(np.max(spread, axis=0) / _MAX_GROWTH_SPREAD), 1.0)
+    p = pieces[None, :]
+    d = root / p
+    with np.errstate(all="ignore"):
+        small = np.abs(d) < 1e-4
+        sinhc = np.where(small, 1.0 + d * d / 6.0, np.sinh(d) / np.where(small, 1.0, d))
+        growth = np.exp(mean / p)
+        cosh = np.cosh(d)
+        out = np.empty(exponents.shape, complex)
+        out[..., 0, 0] = growth * (cosh + sinhc * half / p)
+        out[..., 1, 1] = growth * (cosh - sinhc * half / p)
+        out[..., 0, 1] = growth * sinhc * b12 / p
+        out[..., 1, 0] = growth * sinhc * b21 / p
+    return out, pieces.astype(int)
+
+
+def _expm_pieces_general(exponents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``expm(M / p)`` for a stack ``M`` of shape ``(m, steps, k, k)``, and ``p`` per step.
 
     ``p`` (shape ``(steps,)``) is the number of equal pieces each step is cut into, so
@@ -177,9 +212,34 @@ def _advance(transfer: np.ndarray, pieces: int, basis: np.ndarray):
     """Apply a piece transfer ``pieces`` times with QR after each; the R product."""
     product = None
     for _ in range(pieces):
-        basis, r = np.linalg.qr(transfer @ basis)
+        basis, r = _qr(transfer @ basis)
         product = r if product is None else r @ product
     return basis, product
+
+
+def _qr(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Thin QR of a stack ``(m, n, k)`` with ``k`` = 1 or 2 (Gram-Schmidt, orthogonalised
+    twice), ``R`` with a real positive diagonal; ``numpy.linalg.qr`` otherwise. Only the
+    subspace and ``det R`` matter downstream, so any unitary choice of ``Q`` will do."""
+    k = a.shape[-1]
+    if k == 1:
+        norm = np.sqrt(np.sum(a.real**2 + a.imag**2, axis=-2, keepdims=True))
+        return a / norm, norm.astype(complex)
+    if k != 2:
+        return np.linalg.qr(a)
+    first, second = a[..., 0], a[..., 1]
+    r11 = np.sqrt(np.sum(first.real**2 + first.imag**2, axis=-1))
+    q1 = first / r11[..., None]
+    r12 = np.sum(q1.conj() * second, axis=-1)
+    v = second - q1 * r12[..., None]
+    again = np.sum(q1.conj() * v, axis=-1)  # the second pass restores orthogonality
+    v = v - q1 * again[..., None]
+    r12 = r12 + again
+    r22 = np.sqrt(np.sum(v.real**2 + v.imag**2, axis=-1))
+    q = np.stack([q1, v / r22[..., None]], axis=-1)
+    r = np.zeros((*a.shape[:-2], 2, 2), complex)
+    r[..., 0, 0], r[..., 0, 1], r[..., 1, 1] = r11, r12, r22
+    return q, r
 
 
 def _end_frame(equilibrium: Equilibrium, at: str) -> tuple[float, float, float]:
