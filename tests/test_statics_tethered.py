@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import cablebody as cb
+from cablebody.statics import AboveSurfaceWarning
 from cablebody.statics.errors import SlackCableError
 
 from conftest import load_scale, net_force_on_cable
@@ -86,3 +87,26 @@ def test_balloon_too_weak_for_its_tether_is_slack():
     case = tethered_case({"buoyancy": 5.0 + 0.0})
     with pytest.raises(SlackCableError, match="tension falls to zero at s ="):
         cb.statics(case)
+
+
+def test_a_buoy_above_the_surface_is_warned_about():
+    """A tethered buoy in water whose line would rise above the free surface: modelled as
+    submerged, and the statics says so (AboveSurfaceWarning); below it, no warning."""
+
+    def buoy(anchor_z):
+        return cb.Case.model_validate(
+            {
+                "fluid": {"density": 1025.0},
+                "cable": {"length": 50.0, "diameter": 0.02, "mass_per_length": 0.5},
+                "body": {"buoyancy": 2000.0, "mass": 50.0},
+                "tether": {"anchor": [0.0, anchor_z]},
+            }
+        )
+
+    with pytest.warns(AboveSurfaceWarning, match="above the free surface"):
+        cb.statics(buoy(-40.0))
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", AboveSurfaceWarning)
+        cb.statics(buoy(-60.0))

@@ -145,9 +145,10 @@ def test_property_every_answer_is_an_equilibrium(span, height, slack, current, s
     if seabed and height <= 0:
         height = abs(height) + 1.0
     length = slack * float(np.hypot(span, height))
+    # The fairlead 150 m down: the line stays below the free surface (height >= -100 m).
     case = line(
-        [-span, -height - 5.0],
-        [0.0, -5.0],
+        [-span, -height - 150.0],
+        [0.0, -150.0],
         length=length,
         ea=ea,
         seabed=0.2 if seabed else None,
@@ -159,6 +160,6 @@ def test_property_every_answer_is_an_equilibrium(span, height, slack, current, s
     except StaticsError as error:
         assert str(error)
         return
-    assert (result.x[-1], result.z[-1]) == pytest.approx((0.0, -5.0), abs=1e-8 * length)
+    assert (result.x[-1], result.z[-1]) == pytest.approx((0.0, -150.0), abs=1e-8 * length)
     assert np.min(result.tension) >= 0
     assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)

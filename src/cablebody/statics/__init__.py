@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import sys
 import types
+import warnings
 
 import numpy as np
 
@@ -22,6 +23,7 @@ from .result import Segments, StaticsResult
 from .shooting import Shot, solve_tethered, solve_towed, solve_two_point
 
 __all__ = [
+    "AboveSurfaceWarning",
     "NoEquilibriumError",
     "Segments",
     "SlackCableError",
@@ -114,6 +116,7 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
     x, z, tension, angle = shot.profile(s)
     if not (np.all(np.isfinite(tension)) and np.all(np.isfinite(x)) and np.all(np.isfinite(z))):
         raise StaticsError("the solution has non-finite values (a solver defect: please report)")
+    _warn_if_above_the_surface(case, z)
     if np.min(tension) < 0:
         raise SlackCableError(
             f"the tension is negative at s = {s[np.argmin(tension)]:.6g} m: the cable "
@@ -132,6 +135,27 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
         residual=shot.residual,
         profile=shot.profile,
     )
+
+
+#: A fluid denser than this is a liquid, with a free surface the cable may not cross, kg/m^3.
+LIQUID_DENSITY = 100.0
+
+
+class AboveSurfaceWarning(UserWarning):
+    """Part of a cable in a liquid lies above the free surface (modelled as submerged)."""
+
+
+def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
+    fluid = case.fluid
+    highest = float(np.max(z))
+    if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + 1e-6 * case.cable.length:
+        warnings.warn(
+            f"part of the cable lies above the free surface (up to z = {highest:.6g} m, "
+            f"surface at {fluid.free_surface:.6g} m): it is modelled as submerged, with "
+            "its weight in the liquid and the liquid's drag",
+            AboveSurfaceWarning,
+            stacklevel=3,
+        )
 
 
 class _CallableModule(types.ModuleType):
