@@ -63,6 +63,14 @@ class EndResponse:
         The stations at which :meth:`states` reports the state, from the bottom.
     scale : ndarray, shape (k_state,)
         Internal scaling of the state (state = scale * scaled state).
+    bases : ndarray, shape (p, m, k_state, k), complex
+        At each of ``arc_length``, an orthonormal basis of the scaled states the fixed end
+        admits, carried towards the moving end.
+    triangles : ndarray, shape (p, m, k, k), complex
+        The re-orthonormalisation factors: the transfer of ``bases[j - 1]`` (towards the
+        moving end) is ``bases[j] @ triangles[j]``. Their determinants restore the
+        analytic dependence on lambda that the normalisation removes (the stability's
+        characteristic function uses them); :meth:`states` walks them back.
     """
 
     growth_rate: np.ndarray
@@ -72,8 +80,8 @@ class EndResponse:
     force: np.ndarray
     arc_length: np.ndarray
     scale: np.ndarray
-    _bases: np.ndarray  # (p, m, k_state, k), orthonormal, at arc_length
-    _triangles: np.ndarray  # (p, m, k, k): basis_raw[j] = basis[j] @ R[j]
+    bases: np.ndarray
+    triangles: np.ndarray
 
     @property
     def impedance(self) -> np.ndarray:
@@ -117,15 +125,15 @@ class EndResponse:
         d = np.broadcast_to(np.asarray(end_displacement, complex), (m, self.displacement.shape[1]))
         coefficients = np.linalg.solve(self.displacement, d[..., None])[..., 0]
         p = len(self.arc_length)
-        out = np.empty((m, p, self._bases.shape[2]), complex)
+        out = np.empty((m, p, self.bases.shape[2]), complex)
         # Back from the moving end: basis_raw[j] = basis[j] R[j] with basis_raw[j] the
         # transfer of basis[j - 1] (towards the moving end), so c[j - 1] = R[j]^-1 c[j].
         order = list(range(p - 1, -1, -1)) if self.at == "top" else list(range(p))
         for step, j in enumerate(order):
             if step > 0:
-                triangle = self._triangles[order[step - 1]]
+                triangle = self.triangles[order[step - 1]]
                 coefficients = np.linalg.solve(triangle, coefficients[..., None])[..., 0]
-            out[:, j, :] = np.einsum("mab,mb->ma", self._bases[j], coefficients)
+            out[:, j, :] = np.einsum("mab,mb->ma", self.bases[j], coefficients)
         return out * self.scale
 
 

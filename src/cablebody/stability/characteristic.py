@@ -168,9 +168,9 @@ class CharacteristicFunction:
 def _log_normalisation(response: EndResponse) -> np.ndarray:
     """``sum_j log det R_j``: the analytic basis is the orthonormal one times ``prod R_j``.
 
-    Reads ``EndResponse._triangles`` (docs/theory/stability.md, "Needs from linear/").
+    Reads ``EndResponse.triangles`` (the re-orthonormalisation factors).
     """
-    triangles = response._triangles  # (p, m, k, k)
+    triangles = response.triangles  # (p, m, k, k)
     sign, logabs = np.linalg.slogdet(triangles)
     with np.errstate(divide="ignore"):
         logs = logabs + np.log(np.where(sign == 0, 1.0, sign))
@@ -184,7 +184,7 @@ def _states(response: EndResponse, coefficients: np.ndarray) -> np.ndarray:
     coefficients when the displacement basis is singular (a straight inextensible cable);
     this walks the same back-substitution from the coefficients themselves.
     """
-    bases, triangles = response._bases, response._triangles  # (p, m, ks, k), (p, m, k, k)
+    bases, triangles = response.bases, response.triangles  # (p, m, ks, k), (p, m, k, k)
     p = bases.shape[0]
     c = np.asarray(coefficients, complex)[None, :]
     out = np.empty((1, p, bases.shape[2]), complex)
