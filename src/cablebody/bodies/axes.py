@@ -120,6 +120,13 @@ def derivative_tensors(derivatives: StabilityDerivatives) -> dict[str, np.ndarra
     """
     out = {key: np.zeros((3, 3)) for key in ("F_v", "F_w", "M_v", "M_w")}
     out.update({f"{key}dot": np.zeros((3, 3)) for key in ("F_v", "F_w", "M_v", "M_w")})
+    for name, key, row, column in _tensor_slots():
+        out[key][row, column] = getattr(derivatives, name)
+    return out
+
+
+def _tensor_slots():
+    """Each derivative's place in the tensors: ``(name, key, row, column)``."""
     for forces, variables in (
         (LONGITUDINAL_FORCES, LONGITUDINAL_VARIABLES),
         (LATERAL_FORCES, LATERAL_VARIABLES),
@@ -130,28 +137,12 @@ def derivative_tensors(derivatives: StabilityDerivatives) -> dict[str, np.ndarra
                 base = variable.removesuffix("dot")
                 rate = "_w" if base in ("p", "q", "r") else "_v"
                 key = kind + rate + ("dot" if variable.endswith("dot") else "")
-                out[key][_OUTPUT[force], _VARIABLE[base]] = getattr(
-                    derivatives, derivative_name(force, variable)
-                )
-    return out
+                yield derivative_name(force, variable), key, _OUTPUT[force], _VARIABLE[base]
 
 
 def from_tensors(tensors: dict[str, np.ndarray]) -> StabilityDerivatives:
     """The inverse of :func:`derivative_tensors` (cross terms must vanish)."""
-    values = {}
-    for forces, variables in (
-        (LONGITUDINAL_FORCES, LONGITUDINAL_VARIABLES),
-        (LATERAL_FORCES, LATERAL_VARIABLES),
-    ):
-        for force in forces:
-            kind = "F" if force in ("X", "Y", "Z") else "M"
-            for variable in variables:
-                base = variable.removesuffix("dot")
-                rate = "_w" if base in ("p", "q", "r") else "_v"
-                key = kind + rate + ("dot" if variable.endswith("dot") else "")
-                values[derivative_name(force, variable)] = float(
-                    tensors[key][_OUTPUT[force], _VARIABLE[base]]
-                )
+    values = {name: float(tensors[key][row, column]) for name, key, row, column in _tensor_slots()}
     return StabilityDerivatives(**values)
 
 
