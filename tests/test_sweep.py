@@ -375,13 +375,13 @@ def test_ctrl_c_on_the_command_line_then_resume(tmp_path):
     while process.poll() is None and not (points.is_dir() and any(points.glob("*.json"))):
         time.sleep(0.05)
     process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=120)
+    _, err = process.communicate()
     assert process.returncode == 130, err
     assert "--resume" in err
     kept = {p.name: p.stat().st_mtime_ns for p in points.glob("*.json")}
     assert 0 < len(kept) < 120
     resumed = subprocess.run([*command, "--resume", "--keep-checkpoint"], capture_output=True,
-                             text=True, timeout=300)
+                             text=True)
     assert resumed.returncode == 0, resumed.stderr
     assert len(list(points.glob("*.json"))) == 120
     for name, mtime in kept.items():

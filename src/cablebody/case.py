@@ -20,6 +20,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .bodies import Body
+from .errors import InputError
 from .bodies.buoy import Buoy
 from .cable import Cable
 from .environment import Fluid
@@ -45,7 +46,7 @@ __all__ = [
 _MODEL = ConfigDict(extra="forbid", frozen=True)
 
 
-class CaseError(ValueError):
+class CaseError(InputError):
     """A case that cannot be read or is not physically meaningful (one line, user's words)."""
 
 

@@ -13,6 +13,8 @@ from typing import Any
 
 import pint
 
+from .errors import InputError
+
 __all__ = ["DIMENSIONS", "UnitError", "registry", "to_si"]
 
 
@@ -23,7 +25,7 @@ def registry() -> pint.UnitRegistry:
     return ureg
 
 
-class UnitError(ValueError):
+class UnitError(InputError):
     """A value that is not a quantity of the expected dimension."""
 
 

@@ -1,9 +1,10 @@
-"""Why a linear analysis has no answer (one line, in the user's words)."""
+"""Why a linear analysis has no answer (one line, in the user's words).
+
+The class lives in :mod:`cablebody.errors` (the one tree); it is named here too.
+"""
 
 from __future__ import annotations
 
+from ..errors import LinearisationError
+
 __all__ = ["LinearisationError"]
-
-
-class LinearisationError(ValueError):
-    """The linearised cable cannot be built or solved for this equilibrium or input."""

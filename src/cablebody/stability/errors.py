@@ -1,13 +1,14 @@
-"""Why a stability analysis has no answer (one line, in the user's words)."""
+"""Why a stability analysis has no answer (one line, in the user's words).
+
+The classes live in :mod:`cablebody.errors` (the one tree); they are named here too.
+"""
 
 from __future__ import annotations
+
+from ..errors import NotApplicableError, StabilityError
 
 __all__ = ["StabilityError", "StabilityInputError"]
 
 
-class StabilityError(ValueError):
-    """The stability analysis could not give a complete, verified answer for this case."""
-
-
-class StabilityInputError(StabilityError):
+class StabilityInputError(NotApplicableError):
     """The case lacks something the stability analysis needs (a bad input, not a failure)."""

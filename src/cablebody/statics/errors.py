@@ -1,17 +1,10 @@
-"""Why a statics solve can fail: each a clear, one-line reason, never a wrong number."""
+"""Why a statics solve can fail: each a clear, one-line reason, never a wrong number.
+
+The classes live in :mod:`cablebody.errors` (the one tree); they are named here too.
+"""
 
 from __future__ import annotations
 
+from ..errors import NoEquilibriumError, SlackCableError, StaticsError
+
 __all__ = ["NoEquilibriumError", "SlackCableError", "StaticsError"]
-
-
-class StaticsError(RuntimeError):
-    """The statics could not find an equilibrium; the message says why."""
-
-
-class NoEquilibriumError(StaticsError):
-    """No equilibrium exists for this case (line too short, body sinks, ...)."""
-
-
-class SlackCableError(StaticsError):
-    """The equilibrium would need compression (negative tension) somewhere in the cable."""
