@@ -6,7 +6,7 @@ codes start from their own exact steady tow. What is measured, in one run:
 
 1. a converged reference: cablebody's linked-element model at 32 and 64 elements, Radau
    at rtol 1e-9, extrapolated in 1/n^2 (Richardson);
-2. cablebody: elements x tolerance x integrator; wall time (best of 3) of ``simulate``
+2. cablebody: elements x tolerance x integrator; wall time (best of 3) of ``transient``
    (everything: statics seed, equilibrium, integration, outputs) and the largest relative
    difference of the top-tension history from the reference;
 3. MoorDyn (PyPI ``moordyn``, lumped masses, RK2): segments x axial stiffness at its
@@ -40,7 +40,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 import cablebody as cb
-from cablebody.transient import simulate
+from cablebody.transient import transient
 from cablebody.transient.model import LinkedElementModel
 
 DENSITY, GRAVITY = 1025.0, 9.81
@@ -81,7 +81,7 @@ def best_of(repeats: int, function):
 
 # ---------------------------------------------------------------------------- cablebody
 def cablebody_history(elements: int, rtol: float, method: str = "auto"):
-    return simulate(CASE, elements=elements, rtol=rtol, method=method).top_tension
+    return transient(CASE, elements=elements, rtol=rtol, method=method).top_tension
 
 
 def reference_history() -> np.ndarray:
@@ -214,7 +214,7 @@ def main() -> None:
         return float(np.max(np.abs(history / reference - 1)))
 
     rows = []
-    print("\ncablebody (simulate, best of 3)")
+    print("\ncablebody (transient, best of 3)")
     print("| elements | method | rtol | wall (s) | RHS evaluations | max error |")
     print("| ---: | --- | ---: | ---: | ---: | ---: |")
     settings = [(n, "auto", rtol) for n in (4, 6, 10, 20) for rtol in (1e-2, 1e-3, 1e-5)]
@@ -222,7 +222,7 @@ def main() -> None:
                  (10, "RK45", 1e-5), (6, "DOP853", 1e-5)]
     for elements, method, rtol in settings:
         wall, run = best_of(3 if method in ("auto", "LSODA") else 1,
-                            lambda e=elements, m=method, r=rtol: simulate(
+                            lambda e=elements, m=method, r=rtol: transient(
                                 CASE, elements=e, rtol=r, method=m))
         err = error(run.top_tension)
         rows.append(("cablebody", f"{elements} elements, {run.method}, rtol {rtol:g}", wall, err))
@@ -255,7 +255,7 @@ def main() -> None:
 
     print("\nthe two histories (top tension, N)")
     grid = np.arange(0.0, END + OUTPUT / 2, OUTPUT)
-    ours10 = simulate(CASE, elements=10, rtol=1e-6).top_tension
+    ours10 = transient(CASE, elements=10, rtol=1e-6).top_tension
     theirs10 = histories[(10, 1e8)]
     print("| t (s) | reference | cablebody 10 elements | MoorDyn 10 segments, EA 1e8 |")
     print("| ---: | ---: | ---: | ---: |")

@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 import cablebody as cb
 from cablebody.bodies.buoy import Buoy
-from cablebody.frequency import TautVerticalCable, frequency_response
+from cablebody.frequency import TautVerticalCable, frequency
 from cablebody.frequency.coupling import natural_frequencies
 from cablebody.linear import LinearCable
 from cablebody.settings.frequency import FrequencySettings, angular_frequency
@@ -74,8 +74,7 @@ def test_low_frequency_limit_is_the_statics_stiffness(name):
     operators at omega = 1e-5 rad/s differ from their limit by ~1e-9)."""
     case = cb.load_case(EXAMPLES / f"{name}.toml")
     expected = _statics_stiffness(case, 1e-2)
-    settings = FrequencySettings(values=(1e-5,), rtol=1e-10)
-    result = frequency_response(case, settings=settings)
+    result = frequency(case, omega=[1e-5], rtol=1e-10)
     operators_times_i_omega = result.velocity_operators[0] * 1j * result.omega[0]
     assert _relative(-operators_times_i_omega.real, expected) < 1e-4
     assert _relative(-result.cable.static_impedance, expected) < 1e-4
@@ -127,7 +126,7 @@ def test_taut_vertical_numerical_equals_closed_form(nylon, nylon_closed_form):
         np.abs(np.sin(omega * length / taut.longitudinal_speed)) > 0.05
     )
     omega = omega[regular]
-    result = frequency_response(nylon, settings=FrequencySettings(values=tuple(omega), rtol=1e-10))
+    result = frequency(nylon, omega=omega, rtol=1e-10)
     expected = taut.impedance(omega)
     for row, column in ((0, 0), (1, 1)):
         assert (
@@ -139,7 +138,7 @@ def test_taut_vertical_numerical_equals_closed_form(nylon, nylon_closed_form):
 def test_taut_vertical_states_along_the_cable(nylon, nylon_closed_form):
     """Tension and angle along the cable for a unit top motion: eqs 30-31, to 1e-6."""
     omega = 0.37
-    result = frequency_response(nylon, settings=FrequencySettings(values=(omega,), rtol=1e-11))
+    result = frequency(nylon, omega=[omega], rtol=1e-11)
     s = result.cable.arc_length
     horizontal = nylon_closed_form.states(omega, s, (1.0, 0.0))
     vertical = nylon_closed_form.states(omega, s, (0.0, 1.0))
@@ -202,7 +201,7 @@ def test_pure_heave_magnification(nylon, nylon_closed_form, damping):
     )
     case = nylon.replace({"buoy": buoy.model_dump()})
     omega = np.array([1e-4, 0.3, 0.6, 1.2, 2.0])
-    result = frequency_response(case, settings=FrequencySettings(values=tuple(omega), rtol=1e-11))
+    result = frequency(case, omega=omega, rtol=1e-11)
     expected = nylon_closed_form.heave_magnification(omega, inertia, heave_stiffness, damping)
     assert np.max(np.abs(result.buoy.rao[:, 1] / expected - 1)) < 1e-6
     limit = 1 / (1 + (nylon_closed_form.axial_stiffness / nylon.cable.length) / heave_stiffness)
@@ -279,14 +278,10 @@ def test_equivalent_linearisation_small_amplitude_is_the_jacobian():
     segments) to 1e-6; at 5 m the cable damping (Im of the operators) is larger."""
     case = cb.load_case(EXAMPLES / "chain_mooring_current.toml")
     omega = (0.3, 0.9)
-    base = FrequencySettings(values=omega, method="segments", segments=32)
-    jacobian = frequency_response(case, settings=base)
-    small = frequency_response(
-        case, settings=base.model_copy(update={"drag": "equivalent", "amplitude": 1e-6})
-    )
-    large = frequency_response(
-        case, settings=base.model_copy(update={"drag": "equivalent", "amplitude": 5.0})
-    )
+    base = dict(omega=omega, method="segments", segments=32)
+    jacobian = frequency(case, **base)
+    small = frequency(case, **base, drag="equivalent", amplitude=1e-6)
+    large = frequency(case, **base, drag="equivalent", amplitude=5.0)
     assert _relative(small.impedance, jacobian.impedance) < 1e-6
     assert np.all(np.abs(large.impedance[:, 0, 0].imag) > np.abs(jacobian.impedance[:, 0, 0].imag))
     assert np.all(large.cable.iterations > 2)
@@ -296,9 +291,8 @@ def test_breslin_drag_differs_only_by_the_tangential_velocity_term():
     """drag = "breslin" (F_u = 0) against the Jacobian for Breslin's own law: different
     (the tangential-velocity derivative is not zero at these angles) but close (< 5 %)."""
     case = cb.load_case(EXAMPLES / "mooring_depth_current.toml")
-    settings = FrequencySettings(values=(0.2, 0.8), rtol=1e-9)
-    exact = frequency_response(case, settings=settings)
-    breslin = frequency_response(case, settings=settings.model_copy(update={"drag": "breslin"}))
+    exact = frequency(case, omega=(0.2, 0.8), rtol=1e-9)
+    breslin = frequency(case, omega=(0.2, 0.8), rtol=1e-9, drag="breslin")
     difference = _relative(breslin.impedance, exact.impedance)
     assert 1e-8 < difference < 5e-2
 
@@ -337,8 +331,8 @@ def test_buoy_needs_a_moored_line():
     case = cb.load_case(EXAMPLES / "kite_tethered.toml").replace(
         {"buoy": {"mass": 100.0}, "frequency": {"values": [0.5]}}
     )
-    with pytest.raises(cb.CaseError, match="buoy"):
-        frequency_response(case)
+    with pytest.raises(cb.NotApplicableError, match="buoy"):
+        frequency(case)
 
 
 def test_capytaine_dataset_is_read_and_conjugated():
@@ -375,7 +369,7 @@ def test_capytaine_dataset_is_read_and_conjugated():
 # --------------------------------------------------------------------------- interface
 def test_python_interface_and_dataset(tmp_path):
     case = cb.load_case(EXAMPLES / "buoy_catenary_mooring.toml")
-    result = cb.frequency_response(case, omega=[0.3, 0.8])
+    result = cb.frequency(case, omega=[0.3, 0.8])
     dataset = result.to_dataset()
     assert dataset["force_velocity"].shape == (2, 2, 2, 2)
     assert dataset["rao"].attrs["units"].startswith("m/m")

@@ -37,7 +37,7 @@ def test_json_has_the_issue_schema(buoy_json):
         assert set(KEYS) <= set(entry)
         assert all(set(entry[key]) == {"real", "imag"} for key in KEYS)
         assert set(entry["rao"]) == {"surge", "heave", "pitch"}
-    result = cb.frequency_response(case)
+    result = cb.frequency(case)
     operators = result.velocity_operators
     got = np.array([[[e[k]["real"] + 1j * e[k]["imag"] for k in KEYS]] for e in entries])
     np.testing.assert_allclose(got.reshape(-1, 2, 2), operators, rtol=1e-12)

@@ -115,7 +115,7 @@ def test_frequency_output_at_a_named_frequency():
     dataset = sweep(case, {"cable.length": [case.cable.length]}, "frequency",
                     ["dX_dxdot_real", "dZ_dzdot_abs"], options={"frequency": "0.5 rad/s"},
                     executor="serial", progress=False)
-    single = cb.frequency_response(case, omega=[0.5]).velocity_operators[0]
+    single = cb.frequency(case, omega=[0.5]).velocity_operators[0]
     assert dataset["dX_dxdot_real"].values[0] == single[0, 0].real
     assert dataset["dZ_dzdot_abs"].values[0] == abs(single[1, 1])
 
@@ -126,7 +126,7 @@ def test_transient_outputs_are_the_single_simulation():
     )
     dataset = sweep(case, {"cable.length": ["300 m"]}, "transient", executor="serial",
                     progress=False)
-    summary = cb.simulate(case.replace({"cable.length": "300 m"}), progress=False).summary()
+    summary = cb.transient(case.replace({"cable.length": "300 m"}), progress=False).summary()
     for name in ("max_top_tension", "min_top_tension", "final_top_tension", "settling_time"):
         assert dataset[name].values[0] == summary[name]
 

@@ -16,7 +16,7 @@ import pytest
 
 import cablebody as cb
 from cablebody.case import case_from_dict
-from cablebody.transient import simulate
+from cablebody.transient import transient
 from cablebody.transient.equilibrium import discrete_equilibrium, statics_seed
 from cablebody.transient.model import LinkedElementModel
 from cablebody.transient.tridiagonal import solve_link_tensions
@@ -220,7 +220,7 @@ def test_straight_tow_is_the_exact_discrete_equilibrium(n, speed):
 def test_nothing_moves_at_constant_speed(name):
     """600 s at constant speed from the discrete equilibrium: top tension constant to 1e-6
     relative (the issue's bound), angles to 1e-9 rad."""
-    run = simulate(CASES[name], elements=12, end_time=600, output_interval=10)
+    run = transient(CASES[name], elements=12, end_time=600, output_interval=10)
     top = run.top_tension
     assert np.max(np.abs(top / top[0] - 1)) < 1e-6
     assert np.max(np.abs(run.angle - run.angle[0])) < 1e-9

@@ -1,5 +1,5 @@
 """A transient run as a user meets it: slack detection, the result and its Dataset, the
-plots, ``cablebody simulate``, the demo section and the Python keywords.
+plots, ``cablebody transient``, the demo section and the Python keywords.
 """
 
 from __future__ import annotations
@@ -14,10 +14,10 @@ import xarray as xr
 from typer.testing import CliRunner
 
 import cablebody as cb
-from cablebody.case import CaseError, case_from_dict
+from cablebody.case import case_from_dict
 from cablebody.cli import app
 from cablebody.io.datasets import NETCDF_ENGINE, write_netcdf
-from cablebody.transient import SlackCableError, SlackWarning, TransientError, simulate
+from cablebody.transient import SlackCableError, SlackWarning, TransientError, transient
 from cablebody.transient.result import settling_time
 
 from conftest import EXAMPLES
@@ -33,7 +33,7 @@ runner = CliRunner()
 @pytest.fixture(scope="module")
 def run():
     """The HA manoeuvre, 8 elements, first 400 s."""
-    return simulate(cb.load_case(HA_LINEAR), elements=8, end_time=400, output_interval=2)
+    return transient(cb.load_case(HA_LINEAR), elements=8, end_time=400, output_interval=2)
 
 
 # ----------------------------------------------------------------------------- slack
@@ -54,7 +54,7 @@ def test_slack_stops_the_run_with_time_and_place():
     """The ship stops in 2 s; the body overruns the cable within 0.1 s of the stop starting,
     at the body end: momentum 2200 kg x 1 m/s^2 against 510 N of drag."""
     with pytest.raises(SlackCableError) as error:
-        simulate(case_from_dict(OVERRUN))
+        transient(case_from_dict(OVERRUN))
     message = str(error.value)
     assert "\n" not in message and "goes slack at t = " in message
     assert 10.0 < error.value.time < 10.2
@@ -65,7 +65,7 @@ def test_slack_stops_the_run_with_time_and_place():
 def test_slack_can_be_a_warning_and_the_run_goes_on():
     case = case_from_dict({**OVERRUN, "simulation": {**OVERRUN["simulation"], "slack": "warn"}})
     with pytest.warns(SlackWarning, match="goes slack at t = 10.0"):
-        result = simulate(case)
+        result = transient(case)
     assert result.slack_events[0].going_slack and not result.slack_events[1].going_slack
     assert result.tension.min() < 0 and np.all(np.isfinite(result.tension))
     assert result.time[-1] == 40.0
@@ -80,7 +80,7 @@ def test_a_non_finite_speed_is_a_clear_error_not_a_nan():
         {"tow.speed": lambda t: math.nan if t > 5 else 0.566}
     )
     with pytest.raises(TransientError, match="non-finite speed"):
-        simulate(case, end_time=20)
+        transient(case, end_time=20)
 
 
 # ----------------------------------------------------------------------------- result
@@ -149,29 +149,29 @@ def test_plots_return_axes(run):
 
 
 # ----------------------------------------------------------------------------- Python API
-def test_unknown_keyword_is_a_one_line_case_error():
-    with pytest.raises(CaseError, match="simulate: elemnts: unknown field"):
-        simulate(cb.load_case(HA_LINEAR), elemnts=5)
+def test_unknown_keyword_is_a_one_line_input_error():
+    with pytest.raises(cb.UnknownOptionError, match="transient: unknown option 'elemnts'"):
+        transient(cb.load_case(HA_LINEAR), elemnts=5)
 
 
 def test_keywords_take_units():
-    result = simulate(cb.load_case(HA_LINEAR), elements=3, end_time="1 min",
+    result = transient(cb.load_case(HA_LINEAR), elements=3, end_time="1 min",
                       output_interval="0.5 min")
     np.testing.assert_allclose(result.time, [0.0, 30.0, 60.0])
 
 
 def test_a_case_that_is_not_towed_is_refused():
     with pytest.raises(ValueError, match=r"needs a \[tow\] section"):
-        simulate(cb.load_case(EXAMPLES / "chain_catenary.toml"))
+        transient(cb.load_case(EXAMPLES / "chain_catenary.toml"))
 
 
 def test_no_progress_bar_off_a_terminal(capsys):
-    simulate(cb.load_case(HA_LINEAR), elements=4, end_time=60, progress="auto")
+    transient(cb.load_case(HA_LINEAR), elements=4, end_time=60, progress="auto")
     assert capsys.readouterr().err == ""
 
 
 def test_top_level_verb():
-    assert cb.simulate is simulate
+    assert cb.transient.__wrapped__ is transient
 
 
 # ----------------------------------------------------------------------------- CLI
@@ -180,13 +180,13 @@ def invoke(*args):
 
 
 def test_cli_json_plots_and_dataset(tmp_path):
-    result = invoke("simulate", HA_LINEAR, "--elements", 6, "--end-time", "300 s", "--json",
+    result = invoke("transient", HA_LINEAR, "--elements", 6, "--end-time", "300 s", "--json",
                     "--out", tmp_path / "run.nc", "--plot", tmp_path / "plots",
                     "--snapshot", 0, "--snapshot", 200)
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert JSON_KEYS <= set(data)
-    python = simulate(cb.load_case(HA_LINEAR), elements=6, end_time=300).summary()
+    python = transient(cb.load_case(HA_LINEAR), elements=6, end_time=300).summary()
     assert data["final_top_tension"] == pytest.approx(python["final_top_tension"], rel=1e-12)
     assert 0 < data["final_top_angle"] < math.pi / 2
     for name in ("top_tension.png", "angles.png", "snapshots.png", "overview.png"):
@@ -196,7 +196,7 @@ def test_cli_json_plots_and_dataset(tmp_path):
 
 
 def test_cli_summary_is_readable():
-    result = invoke("simulate", HA_LINEAR, "--elements", 4, "--end-time", "100 s")
+    result = invoke("transient", HA_LINEAR, "--elements", 4, "--end-time", "100 s")
     assert result.exit_code == 0, result.output
     assert "final top tension" in result.stdout and "settling time" in result.stdout
 
@@ -211,7 +211,7 @@ def test_cli_summary_is_readable():
     ids=["method", "unit", "elements"],
 )
 def test_cli_bad_options_are_one_line_errors(args, code, fragment):
-    result = invoke("simulate", HA_LINEAR, *args)
+    result = invoke("transient", HA_LINEAR, *args)
     assert result.exit_code == code, result.output
     assert fragment in result.stderr and "Traceback" not in result.stderr
 
@@ -239,14 +239,14 @@ elements = 10
 end_time = 30
 """
     )
-    result = invoke("simulate", path)
+    result = invoke("transient", path)
     assert result.exit_code == 1
     (line,) = result.stderr.splitlines()
-    assert "simulate failed" in line and "goes slack at t = " in line
+    assert "transient failed" in line and "goes slack at t = " in line
 
 
 def test_cli_refuses_a_moored_case():
-    result = invoke("simulate", EXAMPLES / "chain_catenary.toml")
+    result = invoke("transient", EXAMPLES / "chain_catenary.toml")
     assert result.exit_code == 2 and "[tow]" in result.stderr
 
 
@@ -279,7 +279,7 @@ def test_dataset_of_a_python_callable_speed_names_it(tmp_path):
         return 0.566 + 1e-3 * t
 
     case = cb.load_case(EXAMPLES / "hopland_HA_0.566.toml").replace({"tow.speed": ramp})
-    data = simulate(case, elements=3, end_time=30, output_interval=10).to_dataset()
+    data = transient(case, elements=3, end_time=30, output_interval=10).to_dataset()
     speed = json.loads(data.attrs["case"])["tow"]["speed"]
     assert speed["profile"] == "function" and "ramp" in speed["function"]
     write_netcdf(data, tmp_path / "callable.nc")

@@ -14,7 +14,7 @@ from scipy.special import j0, jn_zeros
 
 import cablebody as cb
 from cablebody.case import case_from_dict
-from cablebody.transient import simulate
+from cablebody.transient import transient
 from cablebody.transient.model import LinkedElementModel
 
 from conftest import EXAMPLES
@@ -34,7 +34,7 @@ def manoeuvre(request):
     """(case, run) of each example manoeuvre, as its file says but with 10 elements: the
     stationary states are straight, so their equilibria are exact for any n."""
     case = cb.load_case(request.param)
-    return request.param, case, simulate(case, elements=10, rtol=1e-8, output_interval=10)
+    return request.param, case, transient(case, elements=10, rtol=1e-8, output_interval=10)
 
 
 def test_manoeuvre_ends_at_table_2(manoeuvre, vaz_patel):
@@ -71,7 +71,7 @@ def test_deceleration_settles_more_slowly(vaz_patel):
     settle = {}
     for kind in ("accelerating", "decelerating"):
         case = cb.load_case(EXAMPLES / f"hopland_HA_{kind}_linear.toml")
-        run = simulate(case, elements=6, rtol=1e-6, output_interval=5)
+        run = transient(case, elements=6, rtol=1e-6, output_interval=5)
         ramp_end = case.tow.speed.start + case.tow.speed.duration
         settle[kind] = run.summary()["settling_time"] - ramp_end
     assert settle["decelerating"] > 1.5 * settle["accelerating"]
@@ -83,7 +83,7 @@ HA_LINEAR = EXAMPLES / "hopland_HA_accelerating_linear.toml"
 
 def top_tension_history(elements: int, rtol: float = 1e-8, end_time: float = 1200.0):
     case = cb.load_case(HA_LINEAR)
-    return simulate(case, elements=elements, rtol=rtol, output_interval=5,
+    return transient(case, elements=elements, rtol=rtol, output_interval=5,
                     end_time=end_time).top_tension
 
 
@@ -134,7 +134,7 @@ def test_response_is_independent_of_the_integrator(tight_history, method, rtol):
     case = cb.load_case(HA_LINEAR)
     if method in ("RK45", "DOP853"):  # explicit: the drag damping bounds the step anyway
         case = case.replace({"simulation.end_time": "400 s"})
-    run = simulate(case, elements=8, rtol=rtol, method=method, output_interval=5)
+    run = transient(case, elements=8, rtol=rtol, method=method, output_interval=5)
     reference = tight_history[: run.time.size]
     assert np.max(np.abs(run.top_tension / reference - 1)) < 30 * rtol
 
@@ -160,7 +160,7 @@ def released_chain(mode: int, elements: int, periods: float = 5, rtol: float = 1
     offset = 1e-3 * length * j0(2 * omega * np.sqrt(s / g_e))
     angles = np.arccos(np.diff(offset) / (length / elements))  # dx/ds = cos(phi)
     period = 2 * math.pi / omega
-    run = simulate(case, elements=elements, end_time=periods * period,
+    run = transient(case, elements=elements, end_time=periods * period,
                    output_interval=period / 100, method="DOP853", rtol=rtol,
                    atol=rtol * 1e-2, initial_state=(angles, np.zeros(elements)))
     return case, run, omega
@@ -219,7 +219,7 @@ def test_towed_body_settles_on_the_discrete_steady_tow():
     manoeuvre = case.replace({"tow.speed": {"profile": "parabolic", "initial": "3 knot",
                                             "final": final_speed, "start": 10,
                                             "duration": 60}})
-    run = simulate(manoeuvre, elements=16, end_time=2000, output_interval=50, rtol=1e-9)
+    run = transient(manoeuvre, elements=16, end_time=2000, output_interval=50, rtol=1e-9)
     model = LinkedElementModel.from_case(case, 16)
     steady = discrete_equilibrium(model, final_speed, statics_seed(case, 16))
     np.testing.assert_allclose(run.angle[-1], steady.angle[::-1], rtol=0, atol=1e-7)
@@ -236,7 +236,7 @@ def test_a_uniform_current_is_a_change_of_frame():
     moving = still.replace({"fluid.current": current,
                             "tow.speed.initial": profile.initial + current,
                             "tow.speed.final": profile.final + current})
-    a = simulate(still, elements=6, rtol=1e-8, end_time=400, output_interval=5)
-    b = simulate(moving, elements=6, rtol=1e-8, end_time=400, output_interval=5)
+    a = transient(still, elements=6, rtol=1e-8, end_time=400, output_interval=5)
+    b = transient(moving, elements=6, rtol=1e-8, end_time=400, output_interval=5)
     np.testing.assert_allclose(b.top_tension, a.top_tension, rtol=1e-6)
     np.testing.assert_allclose(b.x, a.x, atol=1e-4)

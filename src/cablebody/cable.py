@@ -7,7 +7,15 @@ import math
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from .loads import AnyDragLaw
-from .units import Force, ForcePerLength, Length, MassPerLength
+from .units import Force, bounded
+
+# Plausible magnitudes, SI, generous by orders of magnitude (the longest towed arrays and
+# deepest moorings are about 10 km, the heaviest chains about 1000 kg/m): beyond them no
+# cable exists, and the squares of such values overflow in the solvers.
+_Length = bounded("length", 1e6)
+_Diameter = bounded("length", 10.0)
+_MassPerLength = bounded("mass_per_length", 1e5)
+_ForcePerLength = bounded("force_per_length", 1e6)
 
 __all__ = ["Cable", "CableProperties"]
 
@@ -22,13 +30,14 @@ class Cable(BaseModel):
     Parameters
     ----------
     length : m
-        Unstretched length.
+        Unstretched length, up to 1e6 m (larger values are refused as implausible).
     diameter : m
-        Hydrodynamic and displacement diameter.
+        Hydrodynamic and displacement diameter, up to 10 m.
     mass_per_length : kg/m, optional
     weight_in_air : N/m, optional
     weight_in_water : N/m, optional
-        Weight in the fluid per unit length (negative for a buoyant line).
+        Weight in the fluid per unit length (negative for a buoyant line); not more than
+        the weight in air (the buoyancy cannot be negative).
     axial_stiffness : N, optional
         ``EA``. Absent means inextensible.
     added_mass_coefficient : float
@@ -40,11 +49,11 @@ class Cable(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    length: Length = Field(gt=0)
-    diameter: Length = Field(gt=0)
-    mass_per_length: MassPerLength | None = Field(default=None, gt=0)
-    weight_in_air: ForcePerLength | None = Field(default=None, gt=0)
-    weight_in_water: ForcePerLength | None = None
+    length: _Length = Field(gt=0)
+    diameter: _Diameter = Field(gt=0)
+    mass_per_length: _MassPerLength | None = Field(default=None, gt=0)
+    weight_in_air: _ForcePerLength | None = Field(default=None, gt=0)
+    weight_in_water: _ForcePerLength | None = None
     axial_stiffness: Force | None = Field(default=None, gt=0)
     added_mass_coefficient: float = Field(default=1.0, ge=0, allow_inf_nan=False)
     drag: AnyDragLaw | None = None
@@ -55,7 +64,32 @@ class Cable(BaseModel):
             raise ValueError("give the cable's 'mass_per_length' or its 'weight_in_air'")
         if self.mass_per_length is not None and self.weight_in_air is not None:
             raise ValueError("give the cable's 'mass_per_length' or its 'weight_in_air', not both")
+        if self.weight_in_air is not None:
+            self.check_weight_in_water(gravity=None)
         return self
+
+    def check_weight_in_water(self, gravity: float | None) -> None:
+        """Refuse a weight in the fluid above the weight in air (a negative displacement).
+
+        ``weight_in_air - weight_in_water`` is the buoyancy ``rho g V`` of the displaced
+        volume, which cannot be negative. ``gravity`` (m/s^2) converts ``mass_per_length``;
+        with ``None`` only a given ``weight_in_air`` is checked.
+        """
+        if self.weight_in_water is None:
+            return
+        if self.weight_in_air is not None:
+            in_air, source = self.weight_in_air, "weight_in_air"
+        elif gravity is not None:
+            in_air = self.mass_per_length * gravity
+            source = f"mass_per_length {self.mass_per_length:.6g} kg/m x g {gravity:.6g} m/s^2"
+        else:
+            return
+        if self.weight_in_water > in_air * (1 + 1e-12):  # 1e-12: round-off of m g
+            raise ValueError(
+                f"weight_in_water ({self.weight_in_water:.6g} N/m) exceeds the weight in air "
+                f"({in_air:.6g} N/m, {source}): the buoyancy, their difference, would be "
+                "negative (a negative displaced volume)"
+            )
 
     @property
     def area(self) -> float:

@@ -20,16 +20,16 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from .bodies import Body
-from .errors import InputError
 from .bodies.buoy import Buoy
 from .cable import Cable
 from .environment import Fluid
+from .errors import InputError
 from .loads import DRAG_LAWS
 from .settings.frequency import FrequencySettings
 from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
 from .speed_profiles import SpeedProfile, TowSpeed, as_profile
-from .units import Length
+from .units import bounded
 
 __all__ = [
     "Case",
@@ -58,7 +58,10 @@ class Configuration(enum.Enum):
     TWO_POINT = "two-point"
 
 
-Point = tuple[Length, Length]
+#: A coordinate, m: within 10,000 km of the origin (beyond, the case is a typing slip and
+#: the squares of the distances overflow).
+_Coordinate = bounded("length", 1e7)
+Point = tuple[_Coordinate, _Coordinate]
 
 
 class Tow(BaseModel):
@@ -133,7 +136,8 @@ class StaticsSettings(BaseModel):
     method : "auto", "catenary" or "shooting"
         ``auto`` uses the closed-form elastic catenary when the fluid is at rest relative
         to the line and integrates the cable equations otherwise; ``shooting`` forces the
-        integration (a cross-check).
+        integration (a cross-check). ``catenary`` is for two-point lines in still water
+        only (refused for towed and tethered cases, and in a current).
     rtol : float
         Relative tolerance of the integration and of the end-condition solve.
     points : int
@@ -188,6 +192,16 @@ class Case(BaseModel):
                 "cable.drag: the fluid moves relative to the cable, so a drag law is needed "
                 '(e.g. drag = { law = "normal-tangential", normal = 1.2 })'
             )
+        if self.statics.method == "catenary" and self.ends is None:
+            raise ValueError(
+                "statics.method: 'catenary' solves lines between two points ([ends]) only; "
+                f"a {'towed' if self.tow is not None else 'tethered'} cable is solved by "
+                "shooting (use 'auto' or 'shooting')"
+            )
+        try:
+            self.cable.check_weight_in_water(self.fluid.gravity)
+        except ValueError as error:
+            raise ValueError(f"cable.{error}") from None
         return self
 
     def _stream_moves(self) -> bool:

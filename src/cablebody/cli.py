@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import typer
 
-from .commands import demo, frequency, simulate, stability, statics, sweep
+from .commands import demo, frequency, stability, statics, sweep, transient
 from .commands.common import EXIT_CODES_HELP
 
 __all__ = ["app", "main"]
@@ -30,7 +30,7 @@ app.command("statics", epilog=EXIT_CODES_HELP)(statics.command)
 app.command("demo", epilog=EXIT_CODES_HELP)(demo.command)
 app.command("frequency", epilog=EXIT_CODES_HELP)(frequency.command)
 app.command("stability", epilog=EXIT_CODES_HELP)(stability.command)
-app.command("simulate", epilog=EXIT_CODES_HELP)(simulate.command)
+app.command("transient", epilog=EXIT_CODES_HELP)(transient.command)
 app.command("sweep", epilog=EXIT_CODES_HELP)(sweep.command)
 
 

@@ -5,9 +5,25 @@ from __future__ import annotations
 from functools import cached_property
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
-from .units import Acceleration, Density, KinematicViscosity, Length, Speed, to_si
+from .units import KinematicViscosity, bounded, to_si
+
+# Plausible magnitudes, SI, generous by orders of magnitude: no fluid is denser than 1e5
+# kg/m^3 (osmium: 22,600), no stream faster than 1e3 m/s in this model, and levels lie
+# within 10,000 km; beyond them the squares of the values overflow in the solvers.
+_Level = bounded("length", 1e7)
+_Speed = bounded("speed", 1e3)
+_Density = bounded("density", 1e5)
+_Gravity = bounded("acceleration", 1e3)
+_STREAM_LIMIT = 1e3
 
 __all__ = ["CurrentProfile", "Fluid"]
 
@@ -18,28 +34,47 @@ class CurrentProfile(BaseModel):
     """A horizontal stream varying with height: a table of ``(z, speed)`` pairs.
 
     Give either ``z`` (height, m, positive up; the free surface is at ``z = 0``) or ``depth``
-    (positive down, ``z = -depth``), and ``speed`` (m/s, along +x) at each level. Between
-    levels the speed is interpolated linearly; beyond the table it is held at the end value.
+    (positive down, ``z = -depth``, so not negative), and ``speed`` (m/s, along +x) at each
+    level: one speed per level, the levels in order (increasing or decreasing). Between
+    levels the speed is interpolated linearly; beyond the table it is held at the end value
+    (the statics warns, :class:`~cablebody.statics.CurrentTableWarning`, when the cable
+    reaches there).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True, ignored_types=(cached_property,))
 
-    z: tuple[Length, ...] | None = None
-    depth: tuple[Length, ...] | None = None
-    speed: tuple[Speed, ...]
+    z: tuple[_Level, ...] | None = None
+    depth: tuple[_Level, ...] | None = None
+    speed: tuple[_Speed, ...]
 
     @model_validator(mode="after")
     def _check(self):
         if (self.z is None) == (self.depth is None):
             raise ValueError("give the levels as either 'z' or 'depth', not both or neither")
+        name = "z" if self.z is not None else "depth"
         levels = self.z if self.z is not None else self.depth
-        if len(levels) != len(self.speed) or len(levels) < 2:
+        listed = f"[{', '.join(f'{level:g}' for level in levels)}] m"
+        if len(levels) != len(self.speed):
             raise ValueError(
-                f"'speed' needs one value per level and at least two levels "
-                f"(got {len(levels)} levels and {len(self.speed)} speeds)"
+                f"the '{name}' and 'speed' lists differ in length ({len(levels)} levels, "
+                f"{len(self.speed)} speeds): give one speed per level"
             )
-        if len(set(levels)) != len(levels):
-            raise ValueError("the levels of the profile must be distinct")
+        if len(levels) < 2:
+            raise ValueError(
+                "a current table needs at least two levels; a uniform current is a plain "
+                'speed, e.g. current = "0.3 m/s"'
+            )
+        if self.depth is not None and min(self.depth) < 0:
+            raise ValueError(
+                f"'depth' is measured down from the surface and cannot be negative "
+                f"(got {listed}); give levels above the surface as heights 'z'"
+            )
+        steps = np.diff(np.asarray(levels, float))
+        if not (np.all(steps > 0) or np.all(steps < 0)):
+            raise ValueError(
+                f"the '{name}' levels must be in order, increasing or decreasing, without "
+                f"repeats (got {listed})"
+            )
         return self
 
     @cached_property
@@ -91,18 +126,29 @@ class Fluid(BaseModel):
 
     model_config = _MODEL
 
-    density: Density = Field(gt=0)
+    density: _Density = Field(gt=0)
     kinematic_viscosity: KinematicViscosity | None = Field(default=None, gt=0)
-    gravity: Acceleration = Field(default=9.81, gt=0)
-    current: Speed | CurrentProfile = 0.0
-    free_surface: Length = 0.0
+    gravity: _Gravity = Field(default=9.81, gt=0)
+    current: _Speed | CurrentProfile = 0.0
+    free_surface: _Level = 0.0
 
     @field_validator("current", mode="before")
     @classmethod
     def _current(cls, value):
         if isinstance(value, dict):
-            return value
-        return to_si(value, "speed")
+            # Validated here, so that an error names the table's problem rather than
+            # failing both members of the union (a speed and a table) at once.
+            try:
+                return CurrentProfile.model_validate(value)
+            except ValidationError as error:
+                raise ValueError(_table_error(error)) from None
+        speed = to_si(value, "speed")
+        if abs(speed) > _STREAM_LIMIT:
+            raise ValueError(
+                f"{speed:.6g} m/s is beyond the plausible range (magnitude up to "
+                f"{_STREAM_LIMIT:g} m/s)"
+            )
+        return speed
 
     def current_at(self, z):
         """Stream velocity along +x at height ``z``, m/s."""
@@ -120,3 +166,19 @@ class Fluid(BaseModel):
         if isinstance(self.current, CurrentProfile):
             return all(v == 0 for v in self.current.speed)
         return self.current == 0.0
+
+
+def _table_error(error: ValidationError) -> str:
+    """One line for the first problem of a current table, naming its field."""
+    # A misspelt key also makes the right one "missing": name the misspelling first.
+    first = min(error.errors(), key=lambda e: e["type"] != "extra_forbidden")
+    message = first["msg"].removeprefix("Value error, ")
+    where = [str(p) for p in first["loc"]]
+    if first["type"] == "missing":
+        message = "required field is missing"
+    elif first["type"] == "extra_forbidden":
+        message = "unknown field (a current table has 'depth' or 'z', and 'speed')"
+    if not where:
+        return message
+    field = where[0] + "".join(f"[{p}]" for p in where[1:])
+    return f"current table field '{field}': {message}"

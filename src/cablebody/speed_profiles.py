@@ -36,7 +36,17 @@ from pydantic import (
     model_validator,
 )
 
-from .units import Speed, Time, UnitError, to_si
+from .units import Time, UnitError, bounded, to_si
+
+#: Tow speeds above this (m/s) are refused as implausible: no towed cable moves at 1 km/s,
+#: and the drag's square of such a speed overflows.
+_SPEED_LIMIT = 1e3
+Speed = bounded("speed", _SPEED_LIMIT)
+
+#: How a speed table is written in a case file (shown when another spelling is tried).
+_TABLE_FORM = (
+    '{ profile = "table", time = ["0 s", "100 s"], speed = ["0.566 m/s", "1.0 m/s"] }'
+)
 
 __all__ = [
     "SPEED_PROFILES",
@@ -343,6 +353,11 @@ def _parse_tow_speed(value: Any) -> Any:
                 "a speed table needs a 'profile' key "
                 f"(one of {', '.join(repr(k) for k in SPEED_PROFILES if k != 'function')})"
             )
+        if kind == "table" and "table" in value:
+            raise ValueError(
+                "a speed table gives its times and speeds as two lists, not pairs: "
+                f"speed = {_TABLE_FORM}"
+            )
         cls = SPEED_PROFILES.get(kind)
         if cls is None:
             raise ValueError(
@@ -363,15 +378,25 @@ def _parse_tow_speed(value: Any) -> Any:
                 if first["type"].startswith(("greater", "less")):
                     message = f"{message} (got {first.get('input')!r})"
             prefix = f"{kind} profile" + (f" field {where!r}" if where else "")
-            raise ValueError(f"{prefix}: {message}") from None
+            form = f" (the form: speed = {_TABLE_FORM})" if kind == "table" else ""
+            raise ValueError(f"{prefix}: {message}{form}") from None
     if callable(value) and not isinstance(value, (str, int, float)):
         return FunctionSpeed(function=value)
+    if isinstance(value, (list, tuple)):
+        raise ValueError(
+            f"expected a speed such as \"0.566 m/s\" or a speed profile, got the list "
+            f"{value!r}; a table of speeds is written speed = {_TABLE_FORM}"
+        )
     try:
         speed = to_si(value, "speed")
     except UnitError as error:
         raise ValueError(str(error)) from None
     if speed < 0:
         raise ValueError(f"the tow speed must be >= 0 (got {value!r})")
+    if speed > _SPEED_LIMIT:
+        raise ValueError(
+            f"{speed:.6g} m/s is beyond the plausible range (up to {_SPEED_LIMIT:g} m/s)"
+        )
     return speed
 
 

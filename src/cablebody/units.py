@@ -15,7 +15,7 @@ import pint
 
 from .errors import InputError
 
-__all__ = ["DIMENSIONS", "UnitError", "registry", "to_si"]
+__all__ = ["DIMENSIONS", "UnitError", "bounded", "registry", "to_si"]
 
 
 @lru_cache(maxsize=1)
@@ -105,7 +105,7 @@ def to_si(value: Any, dimension: str) -> float:
 
 from typing import Annotated  # noqa: E402
 
-from pydantic import BeforeValidator  # noqa: E402
+from pydantic import AfterValidator, BeforeValidator  # noqa: E402
 
 
 def _parser(dimension: str):
@@ -118,6 +118,25 @@ def _parser(dimension: str):
 def quantity(dimension: str):
     """The pydantic type of a field holding a quantity of this dimension (an SI float)."""
     return Annotated[float, BeforeValidator(_parser(dimension))]
+
+
+def bounded(dimension: str, largest: float):
+    """A quantity type whose magnitude may not exceed ``largest`` (SI).
+
+    A range check at the edge for values no physical case can have (a length of 1e300 m):
+    they would overflow in the solvers and come back as a misleading physical verdict.
+    """
+    unit = DIMENSIONS[dimension][0]
+
+    def check(value: float) -> float:
+        if abs(value) > largest:
+            raise ValueError(
+                f"{value:.6g} {unit} is beyond the plausible range (magnitude up to "
+                f"{largest:g} {unit})"
+            )
+        return value
+
+    return Annotated[float, BeforeValidator(_parser(dimension)), AfterValidator(check)]
 
 
 Length = quantity("length")

@@ -81,13 +81,13 @@ def command(
 ) -> None:
     """Frequency response of the cable in CASE.toml (its [frequency] section): Breslin's
     force operators and, with a [buoy], the buoy's RAOs and natural frequencies."""
-    from ..frequency import frequency_response
+    from ..frequency import frequency
     from ..linear.errors import LinearisationError
 
     case = load_case_or_fail(case_file)
     with one_line_errors(case_file, analysis="frequency response"):
         try:
-            result = frequency_response(case)
+            result = frequency(case)
         except LinearisationError as error:
             fail(f"{case_file}: frequency response failed: {error}", EXIT_ANALYSIS_FAILED)
     if plot is not None:

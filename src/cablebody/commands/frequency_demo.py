@@ -25,7 +25,7 @@ def frequency_section(directory: Path, names: Sequence[str]):
     """Force operators of each embedded case with a [frequency] section."""
     import matplotlib.pyplot as plt
 
-    from ..frequency import TautVerticalCable, frequency_response
+    from ..frequency import TautVerticalCable, frequency
     from ..linear.errors import LinearisationError
     from ..plotting.frequency import frequency_figures
     from ..statics import StaticsError
@@ -40,7 +40,7 @@ def frequency_section(directory: Path, names: Sequence[str]):
         if case.frequency is None:
             continue
         try:
-            result = frequency_response(case)
+            result = frequency(case)
         except (StaticsError, CaseError, LinearisationError) as error:
             message = " ".join(str(error).split())
             summaries[name] = {"error": message}

@@ -44,7 +44,7 @@ def transient_section(directory: Path, names: Sequence[str]):
 
     from ..plotting.transient import plot_top_tension, transient_figure
     from ..statics import StaticsError, statics
-    from ..transient import TransientError, simulate
+    from ..transient import TransientError, transient
     from .demo import SectionResult
 
     lines = ["## Transient (Vaz & Patel)", ""]
@@ -54,7 +54,7 @@ def transient_section(directory: Path, names: Sequence[str]):
     name = "hopland_HA_accelerating_linear"
     try:
         case = embedded_case(BASE_CASE).replace(MANOEUVRE)
-        run = simulate(case)
+        run = transient(case)
         final = statics(case.replace({"tow.speed": "1.235 m/s"}))
     except (CaseError, StaticsError, TransientError) as error:
         message = " ".join(str(error).split())
@@ -63,7 +63,7 @@ def transient_section(directory: Path, names: Sequence[str]):
             "transient",
             {name: {"error": message}},
             "\n".join(lines),
-            failures=(f"{name}: simulate failed: {message}",),
+            failures=(f"{name}: transient failed: {message}",),
         )
     summary: dict[str, Any] = run.summary()
     summary["statics_final_top_tension"] = final.top_tension

@@ -1,29 +1,26 @@
 """Frequency response (Breslin 1974): cable force operators and the moored buoy's response.
 
-The verb is :func:`frequency_response`:
+The verb is :func:`frequency` (``cablebody.frequency`` is this package made callable):
 
->>> fr = cb.frequency_response(case)       # doctest: +SKIP
+>>> fr = cb.frequency(case)                # doctest: +SKIP
 >>> fr.velocity_operators                   # (n, 2, 2) dF/d(velocity), N s/m
 >>> fr.buoy.rao                             # (n, 3) with a [buoy]
->>> fr.to_dataset(); fr.plot("figures/")    # doctest: +SKIP
+>>> fr.to_dataset(); fr.plot()             # doctest: +SKIP
 
-Modules: :mod:`.operators` (force operators from the linearised cable),
+Modules: :mod:`.solver` (the verb), :mod:`.operators` (force operators from the linearised cable),
 :mod:`.taut_vertical` (Breslin's closed form), :mod:`.coupling` (buoy matrix of eq. 85,
 RAOs, natural frequencies of eq. 90), :mod:`.result`.
 """
 
 from __future__ import annotations
 
-import numpy as np
-
-from ..case import Case, CaseError, Configuration
-from ..linear import LinearCable
-from ..linear.errors import LinearisationError
 from ..settings.frequency import FrequencySettings
-from ..statics import statics
+from ..verbs import callable_package
 from .coupling import BuoyResponse, buoy_response, natural_frequencies
+from .errors import LinearisationError
 from .operators import CableOperators, cable_operators
 from .result import FrequencyResult
+from .solver import frequency
 from .taut_vertical import TautVerticalCable
 
 __all__ = [
@@ -33,141 +30,11 @@ __all__ = [
     "FrequencySettings",
     "LinearisationError",
     "TautVerticalCable",
+    "buoy_response",
     "cable_operators",
-    "frequency_response",
+    "frequency",
+    "natural_frequencies",
 ]
 
 
-def frequency_response(
-    case: Case, omega=None, settings: FrequencySettings | None = None
-) -> FrequencyResult:
-    """Force operators of the case's cable and, with a ``[buoy]``, the buoy's response.
-
-    Parameters
-    ----------
-    case : Case
-        An anchored line (``[ends]``: the fairlead is the top, held by the buoy) or a
-        tethered body; the bottom end is held fixed.
-    omega : array_like, optional, rad/s
-        Frequencies; default those of the case's ``[frequency]`` section.
-    settings : FrequencySettings, optional
-        Default the case's ``[frequency]`` section (or the defaults, with ``omega``).
-
-    Returns
-    -------
-    FrequencyResult
-
-    Raises
-    ------
-    CaseError
-        No frequencies, or a buoy on a configuration other than ``[ends]``.
-    StaticsError, LinearisationError
-        When the equilibrium or the linearised cable has no answer.
-    """
-    settings = settings or case.frequency
-    if omega is None:
-        if settings is None:
-            raise CaseError("frequency: give the frequencies (a [frequency] section or omega)")
-        omega = settings.angular_frequencies()
-    settings = settings or FrequencySettings(values=tuple(np.atleast_1d(omega)))
-    omega = np.sort(np.atleast_1d(np.asarray(omega, float)))
-    if case.buoy is not None and case.configuration is not Configuration.TWO_POINT:
-        raise CaseError("buoy: a [buoy] is moored by a line between [ends] (its fairlead)")
-    if case.configuration is Configuration.TOWED:
-        raise CaseError(
-            "frequency: the force operators need an anchored bottom end ([ends] or [tether])"
-        )
-    equilibrium = statics(case)
-    drag = "jacobian" if settings.drag == "equivalent" else settings.drag
-    cable = LinearCable.from_statics(
-        equilibrium,
-        drag=drag,
-        rotating_stream=settings.rotating_stream,
-        wall_tension=settings.wall_tension,
-    )
-    options = {
-        "method": settings.method,
-        "segments": settings.segments,
-        "rtol": settings.rtol,
-        "points": settings.points,
-    }
-    equivalent = settings.drag == "equivalent"
-    buoy = case.buoy
-    if not equivalent or buoy is None:
-        operators = cable_operators(
-            cable, omega, equivalent_amplitude=settings.amplitude if equivalent else None, **options
-        )
-    else:
-        operators = _coupled_equivalent(cable, buoy, omega, settings, options)
-    response = None
-    frequencies = None
-    heave = None
-    if buoy is not None:
-        top_force = equilibrium.top_force  # of the cable on the buoy (the top support)
-        response = buoy_response(buoy, omega, operators.impedance, top_force, equilibrium.top_angle)
-
-        def impedance_at(w: float) -> np.ndarray:
-            return cable.end_impedance(np.array([1j * w]), **options)[0]
-
-        frequencies = natural_frequencies(buoy, impedance_at, top_force)
-        heave = float(natural_frequencies(buoy, impedance_at, top_force, dofs=(1,))[0])
-    return FrequencyResult(
-        case=case,
-        equilibrium=equilibrium,
-        cable=operators,
-        buoy=response,
-        natural_frequencies=frequencies,
-        heave_natural_frequency=heave,
-        drag=settings.drag,
-    )
-
-
-def _coupled_equivalent(cable, buoy, omega, settings, options) -> CableOperators:
-    """Equivalent linearisation about the buoy's own motion in waves of given amplitude.
-
-    The operators (and so the RAOs, which are per unit wave amplitude of the system
-    linearised at ``wave_amplitude``) are iterated with the buoy; the dynamic state along
-    the cable reported is that of the Jacobian linearisation.
-    """
-    from ..linear.equivalent import equivalent_response
-
-    base = cable_operators(cable, omega, **options)
-    equilibrium = cable.equilibrium.result
-    a = settings.wave_amplitude
-    impedance = base.impedance.copy()
-    iterations = np.zeros(omega.size, int)
-    for i, w in enumerate(omega):
-        k = impedance[i]
-        motion = None
-        for _ in range(50):
-            rao = buoy_response(buoy, [w], k[None], equilibrium.top_force, equilibrium.top_angle)
-            new_motion = a * rao.attachment_motion[0]
-            if motion is not None and np.max(np.abs(new_motion - motion)) <= 1e-6 * np.max(
-                np.abs(new_motion)
-            ):
-                break
-            motion = new_motion
-            solved = equivalent_response(cable, w, motion, "in-plane", "top", settings.segments)
-            k = solved.response.impedance[0]
-            iterations[i] += solved.iterations
-        else:
-            raise LinearisationError(
-                f"the buoy and the equivalent linearisation did not settle at omega = {w:.6g} rad/s"
-            )
-        impedance[i] = k
-    from .operators import _top_values
-
-    top_tension, top_angle = _top_values(cable, impedance)
-    return CableOperators(
-        omega=base.omega,
-        impedance=impedance,
-        lateral_impedance=base.lateral_impedance,
-        top_tension=top_tension,
-        top_angle=top_angle,
-        arc_length=base.arc_length,
-        tension=base.tension,
-        angle=base.angle,
-        displacement=base.displacement,
-        iterations=iterations,
-        static_impedance=base.static_impedance,
-    )
+callable_package(__name__, frequency)

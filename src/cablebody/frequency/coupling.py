@@ -31,6 +31,7 @@ import numpy as np
 from scipy.linalg import eigvals
 from scipy.optimize import root_scalar
 
+from .._frozen import freeze_arrays
 from ..bodies.buoy import Buoy
 
 __all__ = ["BuoyResponse", "altered_matrix", "buoy_response", "natural_frequencies"]
@@ -57,6 +58,9 @@ class BuoyResponse:
     attachment_motion: np.ndarray
     top_tension: np.ndarray
     matrix: np.ndarray
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
 
 def _mean_load_moment(buoy: Buoy, top_force) -> float:

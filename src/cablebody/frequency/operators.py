@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import freeze_arrays
 from ..linear import LinearCable
 from ..linear.equivalent import equivalent_response
 
@@ -57,6 +58,9 @@ class CableOperators:
     displacement: np.ndarray
     iterations: np.ndarray
     static_impedance: np.ndarray
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
     @property
     def velocity_operators(self) -> np.ndarray:

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from .._frozen import freeze_arrays
 from ..case import Case
 from ..statics.result import StaticsResult
 from .coupling import BuoyResponse
@@ -53,6 +54,9 @@ class FrequencyResult:
     natural_frequencies: np.ndarray | None
     heave_natural_frequency: float | None
     drag: str
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
     @property
     def omega(self) -> np.ndarray:
@@ -105,8 +109,8 @@ class FrequencyResult:
         return out
 
     def to_dataset(self):
-        """The result as an :class:`xarray.Dataset` over ``omega`` (real and imaginary
-        parts along a ``part`` dimension, NetCDF-3 ready)."""
+        """The result as an :class:`xarray.Dataset` over ``omega``, complex amplitudes
+        complex (:func:`cablebody.io.write_netcdf` splits them for the file)."""
         from ..io.frequency import frequency_dataset
 
         return frequency_dataset(self)

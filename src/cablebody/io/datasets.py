@@ -1,37 +1,54 @@
-"""Results as labelled :class:`xarray.Dataset` objects, and NetCDF files of them.
+"""What every cablebody Dataset shares: labels from one table, provenance, NetCDF files.
 
-A Dataset written by cablebody says what it is: each variable carries ``units`` and
-``long_name``, and the global attributes hold the end values, the configuration, the
-solver, the cablebody version and the whole case (as JSON, in SI), so that
+A Dataset written by cablebody says what it is: each variable and coordinate carries the
+``units`` and ``long_name`` of :data:`cablebody.io.variables.VARIABLES`
+(:func:`labelled_dataset`), and the global attributes hold the cablebody version and the
+whole case, as JSON in SI (:func:`provenance_attrs`), so that
 ``case_from_dict(json.loads(ds.attrs["case"]))`` rebuilds the problem that was solved.
+
+Complex values (impedances, roots, RAOs) stay complex in memory. NetCDF has no complex
+type, so :func:`write_netcdf` stores each complex variable as a real one with a trailing
+``part`` dimension (``"real"``, ``"imag"``), and :func:`read_netcdf` merges them back, bit
+for bit, as capytaine's ``separate_complex_values`` and ``merge_complex_values`` do.
+Missing values are NaN, never a sentinel.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from importlib import metadata
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
+
+from .variables import VARIABLES, Variable
 
 if TYPE_CHECKING:
-    from ..statics.result import StaticsResult
+    import xarray as xr
 
-__all__ = ["NETCDF_ENGINE", "cablebody_version", "statics_dataset", "write_netcdf"]
+    from ..case import Case
+
+__all__ = [
+    "NETCDF_ENGINE",
+    "PART",
+    "cablebody_version",
+    "labelled_dataset",
+    "merge_complex",
+    "provenance_attrs",
+    "read_netcdf",
+    "separate_complex",
+    "write_netcdf",
+]
 
 #: The xarray engine used for NetCDF files. scipy writes NetCDF 3 in pure Python, so no
 #: compiled netCDF or HDF5 library is needed (h5netcdf would need h5py).
 NETCDF_ENGINE = "scipy"
 
-_CONVENTIONS = (
-    "x horizontal (along the stream), z up, m; s is the unstretched arc length from the "
-    "bottom end (free end, towed body or anchor, s = 0) to the top end (towing point, "
-    "tethered body or fairlead, s = length); angle is that of the tangent, pointing from "
-    "bottom to top, from the +x axis; tension is the effective tension "
-    "(docs/theory/statics.md)"
-)
+#: The dimension that holds the real and imaginary parts of a complex variable in a file.
+PART = "part"
+_PARTS = ("real", "imag")
 
 
 def cablebody_version() -> str:
@@ -42,56 +59,124 @@ def cablebody_version() -> str:
         return "unknown"
 
 
-def statics_dataset(result: StaticsResult) -> xr.Dataset:
-    """A statics result as a Dataset over arc length.
+def provenance_attrs(case: Case | None = None) -> dict[str, str]:
+    """``cablebody_version`` and, given a case, ``case``: the case as JSON (SI values)."""
+    attrs = {"cablebody_version": cablebody_version()}
+    if case is not None:
+        attrs["case"] = json.dumps(case.model_dump(mode="json", exclude_none=True))
+    return attrs
+
+
+def labelled_dataset(
+    data_vars: Mapping[str, tuple[Any, Any]],
+    coords: Mapping[str, tuple[Any, Any]] | None = None,
+    attrs: Mapping[str, Any] | None = None,
+    declared: Mapping[str, Variable] | None = None,
+) -> xr.Dataset:
+    """A Dataset whose every variable and coordinate is labelled from the one table.
 
     Parameters
     ----------
-    result : StaticsResult
+    data_vars, coords : dict of str to (dims, values)
+        The values are copied (the Dataset owns writable arrays; a result's stay
+        read-only), complex ones kept complex.
+    attrs : dict, optional
+        Global attributes.
+    declared : dict of str to Variable, optional
+        Units and long names of names the Dataset defines itself (a sweep's outputs and
+        swept parameters), looked up before :data:`VARIABLES`.
 
-    Returns
-    -------
-    xarray.Dataset
-        Dimension ``s`` (unstretched arc length from the bottom end, m) and variables
-        ``x``, ``z`` (m), ``tension``, ``wall_tension`` (N) and ``angle`` (rad), each with
-        ``units`` and ``long_name``. Global attributes: the keys of ``result.summary()``
-        (SI), ``solver``, ``iterations``, ``residual`` (m), ``cablebody_version``,
-        ``conventions`` and ``case`` (the case as a JSON string, SI values).
+    Raises
+    ------
+    LookupError
+        A name in neither ``declared`` nor :data:`VARIABLES` (a defect of the builder).
     """
-    s = np.asarray(result.arc_length, float)
-    variables = {
-        "x": (result.x, "m", "horizontal position"),
-        "z": (result.z, "m", "height (positive up)"),
-        "tension": (result.tension, "N", "effective tension"),
-        "wall_tension": (result.wall_tension, "N", "wall (true) tension"),
-        "angle": (result.angle, "rad", "tangent angle from the horizontal, bottom to top"),
-    }
-    data_vars = {
-        name: ("s", np.asarray(values, float), {"units": units, "long_name": long_name})
-        for name, (values, units, long_name) in variables.items()
-    }
-    s_attrs = {"units": "m", "long_name": "unstretched arc length from the bottom end"}
-    coords = {"s": ("s", s, s_attrs)}
-    attrs: dict[str, str | float | int] = {
-        "title": f"cablebody statics: {result.configuration.value} cable",
-        **result.summary(),
-        "solver": result.solver,
-        "iterations": int(result.iterations),
-        "residual": float(result.residual),
-        "cablebody_version": cablebody_version(),
-        "conventions": _CONVENTIONS,
-        "case": json.dumps(result.case.model_dump(mode="json", exclude_none=True)),
-    }
-    return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+    import xarray as xr
+
+    def labelled(items):
+        out = {}
+        for name, (dims, values) in (items or {}).items():
+            out[name] = (dims, np.array(values), _variable(name, declared).attrs())
+        return out
+
+    return xr.Dataset(labelled(data_vars), coords=labelled(coords), attrs=dict(attrs or {}))
+
+
+def _variable(name: str, declared: Mapping[str, Variable] | None) -> Variable:
+    if declared is not None and name in declared:
+        return declared[name]
+    try:
+        return VARIABLES[name]
+    except KeyError:
+        raise LookupError(
+            f"Dataset variable {name!r} is not in cablebody.io.variables.VARIABLES: give it "
+            "its units and long_name there"
+        ) from None
+
+
+# --------------------------------------------------------------------------- NetCDF files
+
+
+def separate_complex(dataset: xr.Dataset) -> xr.Dataset:
+    """A copy with each complex data variable real, its parts along a trailing ``part``.
+
+    Raises
+    ------
+    TypeError
+        A complex coordinate or attribute (neither can be split).
+    ValueError
+        The Dataset already has a ``part`` dimension and a complex variable.
+    """
+    complex_names = [n for n, v in dataset.data_vars.items() if np.iscomplexobj(v.values)]
+    for name, coordinate in dataset.coords.items():
+        if np.iscomplexobj(coordinate.values):
+            raise TypeError(f"coordinate {name!r} is complex: NetCDF cannot store it")
+    for owner, attributes in [("the Dataset", dataset.attrs)] + [
+        (f"variable {n!r}", v.attrs) for n, v in dataset.variables.items()
+    ]:
+        for key, value in attributes.items():
+            if np.iscomplexobj(value):
+                raise TypeError(f"attribute {key!r} of {owner} is complex: NetCDF cannot store it")
+    if not complex_names:
+        return dataset.copy()
+    if PART in dataset.dims:
+        raise ValueError(f"the Dataset has a {PART!r} dimension already: cannot split")
+    out = dataset.copy()
+    for name in complex_names:
+        variable = dataset[name].variable
+        parts = np.stack([variable.values.real, variable.values.imag], axis=-1)
+        out[name] = ((*variable.dims, PART), parts, dict(variable.attrs))
+    return out.assign_coords({PART: (PART, list(_PARTS))})
+
+
+def merge_complex(dataset: xr.Dataset) -> xr.Dataset:
+    """The inverse of :func:`separate_complex`: variables along ``part`` become complex."""
+    if PART not in dataset.dims:
+        return dataset
+    out = dataset.copy()
+    for name, variable in dataset.data_vars.items():
+        if PART not in variable.dims:
+            continue
+        ordered = variable.transpose(..., PART)
+        parts = ordered.sel({PART: list(_PARTS)}).values
+        # Assigned part by part: ``real + 1j * imag`` would turn an infinite imaginary
+        # part into a NaN real one (0 * inf).
+        values = np.empty(parts.shape[:-1], complex)
+        values.real, values.imag = parts[..., 0], parts[..., 1]
+        out[name] = (ordered.dims[:-1], values, dict(variable.attrs))
+    return out.drop_vars(PART)
 
 
 def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
     """Write a Dataset to a NetCDF file without a compiled netCDF library.
 
+    Complex variables are written as real ones with a trailing ``part`` dimension
+    (:func:`separate_complex`); :func:`read_netcdf` makes them complex again.
+
     Parameters
     ----------
     dataset : xarray.Dataset
-        Real-valued variables; attributes that are strings, numbers or arrays of numbers.
+        Attributes that are strings, numbers or arrays of numbers.
     path : str or Path
         The file to write (overwritten if it exists).
 
@@ -103,19 +188,28 @@ def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
     Raises
     ------
     TypeError
-        If a variable is complex (NetCDF 3 has no complex type): store its real and
-        imaginary parts as two variables.
+        A complex coordinate or attribute.
     OSError
         If the file cannot be written.
     """
-    complex_names = [
-        name for name, variable in dataset.variables.items() if np.iscomplexobj(variable.values)
-    ]
-    if complex_names:
-        raise TypeError(
-            f"write_netcdf: variables {', '.join(map(str, complex_names))} are complex; "
-            "NetCDF 3 has no complex type, store their real and imaginary parts separately"
-        )
     path = Path(path)
-    dataset.to_netcdf(path, engine=NETCDF_ENGINE)
+    separate_complex(dataset).to_netcdf(path, engine=NETCDF_ENGINE)
     return path
+
+
+def read_netcdf(path: str | Path) -> xr.Dataset:
+    """A Dataset written by :func:`write_netcdf`, in memory, its complex variables merged.
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    xarray.Dataset
+        The file closed; variables along ``part`` complex again.
+    """
+    import xarray as xr
+
+    dataset = xr.load_dataset(Path(path), engine=NETCDF_ENGINE, decode_timedelta=False)
+    return merge_complex(dataset)

@@ -1,20 +1,22 @@
-"""A frequency response as a labelled :class:`xarray.Dataset` (NetCDF-3 ready).
+"""A frequency response as a labelled Dataset over ``omega``.
 
-Complex amplitudes are stored with a ``part`` dimension (``real``, ``imag``), since NetCDF 3
-has no complex type (:func:`cablebody.io.datasets.write_netcdf`).
+The operators, tensions and RAOs are complex amplitudes (``exp(i omega t)``) and stay
+complex in memory; :func:`cablebody.io.write_netcdf` splits them for the file. A natural
+frequency that does not exist is NaN.
 """
 
 from __future__ import annotations
 
-import json
+import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
-from .datasets import cablebody_version
+from .datasets import labelled_dataset, provenance_attrs
 
 if TYPE_CHECKING:
+    import xarray as xr
+
     from ..frequency.result import FrequencyResult
 
 __all__ = ["frequency_dataset"]
@@ -27,76 +29,41 @@ _CONVENTIONS = (
 )
 
 
-def _split(values: np.ndarray) -> np.ndarray:
-    values = np.asarray(values)
-    return np.stack([values.real, values.imag], axis=-1)
-
-
 def frequency_dataset(result: FrequencyResult) -> xr.Dataset:
-    """Dataset over ``omega`` (rad/s): force operators, top tension, state along the cable,
-    and with a buoy the RAOs and top tension per unit wave amplitude."""
+    """Dataset over ``omega`` (rad/s): force operators, top tension, the state along the
+    cable, and with a buoy the RAOs and top tension per unit wave amplitude (complex).
+
+    Global attributes with a buoy: ``natural_frequencies`` (rad/s, NaN where a mode has
+    none) and ``heave_natural_frequency`` (rad/s, NaN if none).
+    """
     cable = result.cable
     coords = {
-        "omega": ("omega", cable.omega, {"units": "rad/s", "long_name": "angular frequency"}),
-        "force": ("force", ["X", "Z"], {"long_name": "force component on the top support"}),
-        "motion": ("motion", ["x", "z"], {"long_name": "top motion component"}),
-        "s": ("s", cable.arc_length, {"units": "m", "long_name": "arc length from the anchor"}),
-        "part": ("part", ["real", "imag"]),
+        "omega": ("omega", cable.omega),
+        "force": ("force", ["X", "Z"]),
+        "motion": ("motion", ["x", "z"]),
+        "s": ("s", cable.arc_length),
     }
-    variables = {
-        "force_velocity": (
-            ("omega", "force", "motion", "part"),
-            _split(cable.velocity_operators),
-            {"units": "N s/m", "long_name": "force per unit top velocity (Breslin dX/dxdot ...)"},
-        ),
-        "force_displacement": (
-            ("omega", "force", "motion", "part"),
-            _split(cable.impedance),
-            {"units": "N/m", "long_name": "force per unit top displacement"},
-        ),
-        "lateral_force_displacement": (
-            ("omega", "part"),
-            _split(cable.lateral_impedance),
-            {"units": "N/m", "long_name": "out-of-plane force per unit out-of-plane displacement"},
-        ),
-        "top_tension": (
-            ("omega", "motion", "part"),
-            _split(cable.top_tension),
-            {"units": "N/m", "long_name": "top tension amplitude per unit top displacement"},
-        ),
-        "tension": (
-            ("omega", "motion", "s", "part"),
-            _split(cable.tension),
-            {"units": "N/m", "long_name": "dynamic tension along the cable per unit top motion"},
-        ),
-        "angle": (
-            ("omega", "motion", "s", "part"),
-            _split(cable.angle),
-            {"units": "rad/m", "long_name": "dynamic angle along the cable per unit top motion"},
-        ),
+    data = {
+        "force_velocity": (("omega", "force", "motion"), cable.velocity_operators),
+        "force_displacement": (("omega", "force", "motion"), cable.impedance),
+        "lateral_force_displacement": ("omega", cable.lateral_impedance),
+        "dynamic_top_tension": (("omega", "motion"), cable.top_tension),
+        "dynamic_tension": (("omega", "motion", "s"), cable.tension),
+        "dynamic_angle": (("omega", "motion", "s"), cable.angle),
     }
     attrs = {
         "title": "cablebody frequency response",
         "drag_linearisation": result.drag,
         "top_tension_static": float(result.equilibrium.top_tension),
         "top_angle_static": float(result.equilibrium.top_angle),
-        "cablebody_version": cablebody_version(),
         "conventions": _CONVENTIONS,
-        "case": json.dumps(result.case.model_dump(mode="json", exclude_none=True)),
+        **provenance_attrs(result.case),
     }
     if result.buoy is not None:
         coords["dof"] = ("dof", ["surge", "heave", "pitch"])
-        variables["rao"] = (
-            ("omega", "dof", "part"),
-            _split(result.buoy.rao),
-            {"units": "m/m, m/m, rad/m", "long_name": "buoy response per unit wave amplitude"},
-        )
-        variables["top_tension_per_wave"] = (
-            ("omega", "part"),
-            _split(result.buoy.top_tension),
-            {"units": "N/m", "long_name": "top tension amplitude per unit wave amplitude"},
-        )
-        natural = result.natural_frequencies
-        attrs["natural_frequencies"] = np.where(np.isfinite(natural), natural, -1.0)
-        attrs["heave_natural_frequency"] = float(result.heave_natural_frequency or -1.0)
-    return xr.Dataset(variables, coords=coords, attrs=attrs)
+        data["rao"] = (("omega", "dof"), result.buoy.rao)
+        data["top_tension_per_wave"] = ("omega", result.buoy.top_tension)
+        heave = result.heave_natural_frequency
+        attrs["natural_frequencies"] = np.asarray(result.natural_frequencies, float)
+        attrs["heave_natural_frequency"] = math.nan if heave is None else float(heave)
+    return labelled_dataset(data, coords, attrs)

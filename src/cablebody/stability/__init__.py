@@ -12,9 +12,7 @@ Derivation: docs/theory/stability.md.
 
 from __future__ import annotations
 
-import sys
-import types
-
+from ..verbs import callable_package
 from .critical import CriticalPoint, critical_length, critical_speed, critical_value
 from .errors import StabilityError, StabilityInputError
 from .locus import RootLocus, root_locus, stability_map
@@ -41,11 +39,4 @@ __all__ = [
 ]
 
 
-class _CallableModule(types.ModuleType):
-    """This package, callable as the verb :func:`stability`."""
-
-    def __call__(self, case, **options) -> StabilityResult:
-        return stability(case, **options)
-
-
-sys.modules[__name__].__class__ = _CallableModule
+callable_package(__name__, stability)

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import freeze_arrays
 from ..linear import EndResponse
 from .body import FamilyEquations
 
@@ -69,6 +70,9 @@ class ModeShape:
     body: np.ndarray
     arc_length: np.ndarray
     cable: np.ndarray
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
 
 @dataclass(frozen=True)

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from .._frozen import freeze_arrays
 from ..case import Case, CaseError
 from ..statics.errors import StaticsError
 from .errors import StabilityError
@@ -73,6 +74,9 @@ class CriticalPoint:
     span: float | None = None
     speed: float | None = None
 
+    def __post_init__(self):
+        freeze_arrays(self)
+
     @property
     def frequency_hz(self) -> float | None:
         """``|Im lambda| / (2 pi)`` at the crossing, Hz."""
@@ -88,6 +92,13 @@ class CriticalPoint:
     def summary(self, key: str = "critical_length") -> dict:
         """``{key: value, "critical_frequency_hz": ...}`` (SI; None when no crossing)."""
         return {key: self.value, "critical_frequency_hz": self.frequency_hz}
+
+    def to_dataset(self):
+        """The sampled margins over ``value`` and the crossing root, as an
+        :class:`xarray.Dataset` (:func:`cablebody.io.stability.critical_dataset`)."""
+        from ..io.stability import critical_dataset
+
+        return critical_dataset(self)
 
 
 def _problem(case: Case, path: str, value: float) -> StabilityProblem:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from .._frozen import freeze_arrays
 from ..case import Case, CaseError
 from ..statics.errors import StaticsError
 from .errors import StabilityError
@@ -50,6 +51,9 @@ class RootLocus:
     longitudinal: tuple[FamilyRoots | None, ...]
     lateral: tuple[FamilyRoots | None, ...]
     errors: tuple[str, ...]
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
     def family(self, name: str) -> tuple[FamilyRoots | None, ...]:
         if name not in FAMILY_NAMES:

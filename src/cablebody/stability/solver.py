@@ -13,6 +13,7 @@ import numpy as np
 from ..case import Case
 from ..linear import LinearisationError
 from ..statics.result import StaticsResult
+from ..verbs import apply_overrides, check_equilibrium
 from .errors import StabilityError
 from .light_cable import LightCableFamily
 from .problem import StabilityProblem
@@ -26,9 +27,10 @@ __all__ = ["solve_family", "stability"]
 def stability(
     case: Case,
     *,
-    region: Region | None = None,
     equilibrium: StaticsResult | None = None,
+    region: Region | None = None,
     modes: bool = True,
+    **overrides,
 ) -> StabilityResult:
     """The stability roots of a towed or tethered body on its cable.
 
@@ -44,6 +46,9 @@ def stability(
         The statics of ``case``, if already solved.
     modes : bool
         Compute each root's mode shape.
+    **overrides
+        Fields of the case's ``[stability]`` settings (``segments=32``,
+        ``root_finder="eigen"``, ...), as in a case file.
 
     Returns
     -------
@@ -58,6 +63,8 @@ def stability(
     StabilityInputError
         When the case lacks the body's rigid-body data, or asks for something unknown.
     """
+    case = apply_overrides(case, "stability", overrides)
+    check_equilibrium(case, equilibrium)
     problem = StabilityProblem.from_case(case, equilibrium)
     area = problem.region if region is None else region
     families = {name: solve_family(problem, name, area, modes=modes) for name in FAMILY_NAMES}

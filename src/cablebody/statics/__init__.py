@@ -10,21 +10,33 @@ package).
 from __future__ import annotations
 
 import math
-import sys
-import types
-import warnings
 
 import numpy as np
 
 from ..case import Case, Configuration
+from ..verbs import apply_overrides, callable_package
+from .checks import (
+    LIQUID_DENSITY,
+    AboveSurfaceWarning,
+    BelowAnchorWarning,
+    CurrentTableWarning,
+    LargeStrainWarning,
+    SeabedWarning,
+    check_equilibrium,
+)
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 from .profile import PiecewiseProfile
 from .result import Segments, StaticsResult
 from .shooting import Shot, solve_tethered, solve_towed, solve_two_point
 
 __all__ = [
+    "LIQUID_DENSITY",
     "AboveSurfaceWarning",
+    "BelowAnchorWarning",
+    "CurrentTableWarning",
+    "LargeStrainWarning",
     "NoEquilibriumError",
+    "SeabedWarning",
     "Segments",
     "SlackCableError",
     "StaticsError",
@@ -33,12 +45,18 @@ __all__ = [
 ]
 
 
-def statics(case: Case) -> StaticsResult:
+def statics(case: Case, **overrides) -> StaticsResult:
     """Equilibrium of the case's cable (towed, tethered or two-point).
+
+    The statics is the equilibrium the other analyses take as ``equilibrium=``; it takes
+    none itself (the verbs' contract: :mod:`cablebody.verbs`).
 
     Parameters
     ----------
     case : Case
+    **overrides
+        Fields of the case's ``[statics]`` settings (``method``, ``rtol``, ``points``):
+        ``cb.statics(case, rtol=1e-8)``.
 
     Returns
     -------
@@ -48,7 +66,10 @@ def statics(case: Case) -> StaticsResult:
     ------
     StaticsError
         With the reason, when no equilibrium exists or the solve fails: never a wrong answer.
+    UnknownOptionError
+        An override that is not a ``[statics]`` setting.
     """
+    case = apply_overrides(case, "statics", overrides)
     configuration = case.configuration
     if configuration is Configuration.TOWED:
         shot = solve_towed(case, _tow_speed(case))
@@ -116,7 +137,7 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
     x, z, tension, angle = shot.profile(s)
     if not (np.all(np.isfinite(tension)) and np.all(np.isfinite(x)) and np.all(np.isfinite(z))):
         raise StaticsError("the solution has non-finite values (a solver defect: please report)")
-    _warn_if_above_the_surface(case, z)
+    check_equilibrium(case, s, z, tension)
     if np.min(tension) < 0:
         raise SlackCableError(
             f"the tension is negative at s = {s[np.argmin(tension)]:.6g} m: the cable "
@@ -137,32 +158,4 @@ def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
     )
 
 
-#: A fluid denser than this is a liquid, with a free surface the cable may not cross, kg/m^3.
-LIQUID_DENSITY = 100.0
-
-
-class AboveSurfaceWarning(UserWarning):
-    """Part of a cable in a liquid lies above the free surface (modelled as submerged)."""
-
-
-def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
-    fluid = case.fluid
-    highest = float(np.max(z))
-    if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + 1e-6 * case.cable.length:
-        warnings.warn(
-            f"part of the cable lies above the free surface (up to z = {highest:.6g} m, "
-            f"surface at {fluid.free_surface:.6g} m): it is modelled as submerged, with "
-            "its weight in the liquid and the liquid's drag",
-            AboveSurfaceWarning,
-            stacklevel=3,
-        )
-
-
-class _CallableModule(types.ModuleType):
-    """This package, callable as the verb :func:`statics`."""
-
-    def __call__(self, case: Case) -> StaticsResult:
-        return statics(case)
-
-
-sys.modules[__name__].__class__ = _CallableModule
+callable_package(__name__, statics)

@@ -479,9 +479,11 @@ def solve_catenary(
             f"{height:g} m"
         )
     if compliance == 0.0 and chord >= length * (1.0 - 16 * _EPS):
+        # 12 digits: the two lengths may agree to 6 (a line cut to the chord).
         raise NoEquilibriumError(
-            f"catenary: an inextensible line of length {length:g} m cannot span a chord of "
-            f"{chord:g} m with a finite tension"
+            f"catenary: an inextensible line of length {length:.12g} m cannot span a chord "
+            f"of {chord:.12g} m (length - chord = {length - chord:.3g} m) with a finite "
+            "tension"
         )
     if weight == 0.0:
         return _straight_line(**line)
@@ -523,8 +525,9 @@ def solve_catenary(
     if span <= ends_slack[0] + tol:
         if span < ends_slack[0] - tol:
             raise NoEquilibriumError(
-                f"catenary: the line ({length:g} m) is longer than needed to reach the "
-                f"fairlead lying straight on the seabed; it would pile up there"
+                f"catenary: the line ({length:.6g} m) is longer than needed to reach the "
+                f"fairlead lying straight on the seabed; it would pile up there (at most "
+                f"{_longest_on_seabed(span, z_target, w, compliance):.6g} m reaches it)"
             )
         H, vf, iterations = 0.0, vf_slack, 0
     else:
@@ -534,6 +537,18 @@ def solve_catenary(
     if reversed_line:  # the reversed line: the anchor's vertical tension becomes -V_F
         vf = w * length - vf
     return _solution(H, vf, iterations, sign, line, w, seabed)
+
+
+def _longest_on_seabed(span: float, height: float, w: float, compliance: float) -> float:
+    """The longest line that reaches the fairlead from the anchor on a seabed, m.
+
+    The L-shaped slack limit ``H = 0``: straight and unloaded along the seabed for the
+    whole span, then hanging vertically to the fairlead, where the leg of unstretched
+    length ``l`` rises ``l + C w l^2 / 2 = height`` under its own weight; the root is
+    written ``2 h / (1 + sqrt(1 + 2 C w h))`` to stay exact as ``C -> 0``.
+    """
+    leg = 2.0 * height / (1.0 + math.sqrt(1.0 + 2.0 * compliance * w * height))
+    return span + leg
 
 
 def _horizontal_solve(span, z_target, length, w, compliance, tol, height_solve, line):

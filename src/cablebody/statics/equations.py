@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import OdeSolution, solve_ivp
 
+from ..errors import NumericalError
 from ..loads import DragLaw
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 
@@ -175,7 +176,10 @@ class CableEquations:
             s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
         final = solution.y[:, -1]
         if not np.all(np.isfinite(final)):
-            raise StaticsError("the integration of the cable equations gave non-finite values")
+            raise NumericalError(
+                "the integration of the cable equations gave non-finite values (overflow: "
+                f"end state {final.tolist()})"
+            )
         return Trajectory(final=final, solution=_joined(pieces) if dense else None, steps=steps)
 
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._frozen import freeze_arrays
 from ..case import Case, Configuration
 
 __all__ = ["Segments", "StaticsResult"]
@@ -40,21 +41,17 @@ class Segments:
     mean_tension: np.ndarray
     tension_gradient: np.ndarray
 
+    def __post_init__(self):
+        freeze_arrays(self)
+
     def __len__(self) -> int:
         return len(self.length)
 
     def to_dataset(self):
-        import xarray as xr
+        """The segments as an :class:`xarray.Dataset` over ``segment``, units in attrs."""
+        from ..io.statics import segments_dataset
 
-        coords = {"segment": np.arange(len(self))}
-        data = {
-            "start": ("segment", self.start, {"units": "m", "long_name": "lower end arc length"}),
-            "length": ("segment", self.length, {"units": "m"}),
-            "mean_angle": ("segment", self.mean_angle, {"units": "rad"}),
-            "mean_tension": ("segment", self.mean_tension, {"units": "N"}),
-            "tension_gradient": ("segment", self.tension_gradient, {"units": "N/m"}),
-        }
-        return xr.Dataset(data, coords=coords)
+        return segments_dataset(self)
 
 
 @dataclass(frozen=True)
@@ -92,6 +89,9 @@ class StaticsResult:
     iterations: int
     residual: float
     profile: Profile = field(repr=False, compare=False)
+
+    def __post_init__(self):
+        freeze_arrays(self)
 
     # ----------------------------------------------------------------- end values
     @property
@@ -192,7 +192,7 @@ class StaticsResult:
 
     def to_dataset(self):
         """The result as an :class:`xarray.Dataset` over arc length, units in attrs."""
-        from ..io.datasets import statics_dataset
+        from ..io.statics import statics_dataset
 
         return statics_dataset(self)
 

@@ -22,6 +22,7 @@ import numpy as np
 from scipy.optimize import brentq, root
 
 from ..case import Case
+from ..errors import NumericalError
 from .equations import CableEquations
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 from .profile import GroundedPiece, PiecewiseProfile
@@ -30,6 +31,35 @@ __all__ = ["Shot", "solve_tethered", "solve_towed", "solve_two_point"]
 
 #: Fraction of the length over which the free end's series start replaces the ODE.
 _FREE_END_START = 1e-6
+
+#: Margin on the stretched length of a cable for the bracket of its free end's height: the
+#: end lies within one stretched length of the other end; 1 % more keeps the bracket's
+#: ends strictly outside every possible height.
+_BRACKET_MARGIN = 1.01
+
+#: Tension (N) added to the tethered body's bracket: the body's force is not known before
+#: its height is, and the weight scale alone could under-estimate the stretch.
+_BODY_TENSION_ALLOWANCE = 1e3
+
+#: Secant steps on the starting end's height before the bracketed solve takes over: the
+#: secant from slope 1 converges in 3-5 steps when the rise hardly depends on the height.
+_SECANT_STEPS = 12
+
+#: Two-point lines: the end-position mismatch (relative to the length) at which a root is
+#: accepted, in units of the integration's ``rtol``. The mismatch is the integration's
+#: accumulated error, about ``rtol`` per unit length times a few hundred steps at most.
+_ACCEPT_FACTOR = 100
+
+#: Relative mismatch returned for a trial that has no shape (slack, or all on the seabed):
+#: far larger than any real mismatch (at most about 2, the line's length against the
+#: span), so the root finder steps back from it, and finite, so that it can.
+_NO_SHAPE_RESIDUAL = 10.0
+
+#: Continuation in the stream when the direct two-point solve fails: the stream is brought
+#: in from this fraction of its strength to all of it, in this many steps, each solve
+#: starting from the previous one (10 % steps keep each start within hybr's reach).
+_CONTINUATION_START = 0.1
+_CONTINUATION_STEPS = 10
 
 
 @dataclass(frozen=True)
@@ -116,6 +146,12 @@ def _free_end_start(eqs: CableEquations, z: float, length: float):
     phi_c = critical_angle(eqs, z)
     f_t, f_n = eqs.loads(z, phi_c)
     tension_rate = eqs.weight * math.sin(phi_c) - f_t
+    if not all(map(math.isfinite, (f_t, f_n, tension_rate))):
+        raise NumericalError(
+            f"the fluid load at the free end overflowed (tangential {f_t:.6g} N/m, normal "
+            f"{f_n:.6g} N/m, stream {float(eqs.stream(z)):.6g} m/s): the input is beyond "
+            "floating-point range"
+        )
     if tension_rate <= 0:
         raise SlackCableError(
             "the tension would fall going up from the free end: the stream pushes the "
@@ -182,7 +218,7 @@ def solve_towed(case: Case, speed: float) -> Shot:
     if eqs.uniform:
         z_bottom = 0.0
     else:
-        span = 1.01 * _stretched_length(case, _scales(case, eqs)[0])
+        span = _BRACKET_MARGIN * _stretched_length(case, _scales(case, eqs)[0])
 
         def mismatch(z_bottom):
             nonlocal iterations
@@ -230,7 +266,9 @@ def solve_tethered(case: Case) -> Shot:
     if eqs.uniform:
         z_top = 0.0
     else:
-        span = 1.01 * _stretched_length(case, _scales(case, eqs)[0] + 1e3)
+        span = _BRACKET_MARGIN * _stretched_length(
+            case, _scales(case, eqs)[0] + _BODY_TENSION_ALLOWANCE
+        )
 
         def mismatch(z_top):
             nonlocal iterations
@@ -261,7 +299,7 @@ def _solve_height(function, start, lower, upper, xtol, what) -> float:
     """
     try:
         z, f, slope = start, function(start), 1.0
-        for _ in range(12):
+        for _ in range(_SECANT_STEPS):
             if abs(f) <= xtol:
                 return z
             z_next = min(max(z - f / slope, lower), upper)
@@ -345,25 +383,30 @@ def solve_two_point(case: Case, first_guess=None) -> Shot:
         except SlackCableError:
             shot = None
         if shot is None:
-            return np.array([10.0, 10.0])
+            return np.array([_NO_SHAPE_RESIDUAL, _NO_SHAPE_RESIDUAL])
         final = shot[2].final
         return np.array([final[0] - span, final[1] - fairlead[1]]) / length
 
-    tolerance = 100 * rtol
+    tolerance = _ACCEPT_FACTOR * rtol
     iterations = 0
 
     def solve_at(eqs, start):
+        """hybr from ``start``; accepted on the mismatch recomputed at its answer.
+
+        hybr's own verdict is not used: it may stop "not making good progress" (status 5)
+        at a root already inside the tolerance, and its last ``fun`` need not be at ``x``.
+        """
         nonlocal iterations
         result = root(residual, start, args=(eqs,), method="hybr", options={"xtol": rtol})
-        iterations += int(result.nfev)
-        ok = result.success and np.max(np.abs(result.fun)) < tolerance
-        return ok, result.x
+        iterations += int(result.nfev) + 1
+        mismatch = np.max(np.abs(residual(result.x, eqs)))
+        return bool(mismatch < tolerance), result.x
 
     ok, q = solve_at(eqs_full, guess)
     if not ok:
         # Continuation: bring the stream in gradually from still water.
         q = guess
-        for factor in np.linspace(0.1, 1.0, 10):
+        for factor in np.linspace(_CONTINUATION_START, 1.0, _CONTINUATION_STEPS):
             eqs = _scaled_stream(eqs_full, factor)
             ok, q = solve_at(eqs, q)
             if not ok:

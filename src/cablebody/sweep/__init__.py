@@ -10,6 +10,7 @@ message. Guide: docs/sweep.md.
 
 from __future__ import annotations
 
+from ..verbs import callable_package
 from .checkpoint import Checkpoint, PointRecord
 from .dataset import failures, sweep_dataset
 from .executors import (
@@ -43,3 +44,5 @@ __all__ = [
     "sweep",
     "sweep_dataset",
 ]
+
+callable_package(__name__, sweep)  # cb.sweep(...) is the verb; the package stays importable

@@ -158,12 +158,12 @@ _STABILITY["critical_length"] = Output(
 # --- frequency response ------------------------------------------------------------------
 
 def _run_frequency(case, options):
-    from ..frequency import frequency_response
+    from ..frequency import frequency
 
     omega = options.get("frequency")
     if omega is None:
         raise CaseError('frequency: give the frequency of the outputs, e.g. "0.84 rad/s"')
-    return frequency_response(case, omega=[angular_frequency(omega)])
+    return frequency(case, omega=[angular_frequency(omega)])
 
 
 def angular_frequency(value) -> float:
@@ -210,9 +210,9 @@ _FREQUENCY = {
 # --- transient ---------------------------------------------------------------------------
 
 def _run_transient(case, options):
-    from ..transient import simulate
+    from ..transient import transient
 
-    return simulate(case, progress=False)
+    return transient(case, progress=False)
 
 
 _TRANSIENT = {

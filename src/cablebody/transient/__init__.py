@@ -2,8 +2,10 @@
 
 Vaz & Patel's linked-element model (:mod:`.model`), started from its exact steady tow at
 the initial speed (:mod:`.equilibrium`), integrated by scipy's ``solve_ivp``
-(:mod:`.integrators`, :mod:`.solver`) under a speed history (:mod:`.profiles`), giving a
-:class:`TransientResult` (:mod:`.result`). Theory: ``docs/theory/transient.md``.
+(:mod:`.integrators`, :mod:`.solver`) under a speed history
+(:mod:`cablebody.speed_profiles`), giving a :class:`TransientResult` (:mod:`.result`).
+The verb is :func:`transient` (``cablebody.transient`` is this package made callable).
+Theory: ``docs/theory/transient.md``.
 """
 
 from ..settings.simulation import SimulationSettings
@@ -16,10 +18,11 @@ from ..speed_profiles import (
     SpeedProfile,
     TableSpeed,
 )
+from ..verbs import callable_package
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import INTEGRATORS
 from .result import SlackEvent, TransientResult
-from .solver import simulate
+from .solver import transient
 
 __all__ = [
     "INTEGRATORS",
@@ -36,5 +39,7 @@ __all__ = [
     "TableSpeed",
     "TransientError",
     "TransientResult",
-    "simulate",
+    "transient",
 ]
+
+callable_package(__name__, transient)

@@ -52,16 +52,17 @@ class DiscreteEquilibrium(NamedTuple):
     residual: float
 
 
-def statics_seed(case, elements: int) -> np.ndarray:
+def statics_seed(case, elements: int, equilibrium=None) -> np.ndarray:
     """First guess of the element angles: the statics' mean angles, from the top down.
 
-    The statics solves the continuous cable at the tow's initial speed. If it finds no
-    equilibrium, the guess is ``pi/4`` everywhere and the sweep brackets each angle itself.
+    The statics (``equilibrium``, or solved here) is the continuous cable at the tow's
+    initial speed. If it finds no equilibrium, the guess is ``pi/4`` everywhere and the
+    sweep brackets each angle itself.
     """
     from ..statics import StaticsError, statics
 
     try:
-        result = statics(case)
+        result = equilibrium if equilibrium is not None else statics(case)
     except StaticsError:
         return np.full(elements, math.pi / 4)
     return np.asarray(result.segments(elements).mean_angle, float)[::-1].copy()

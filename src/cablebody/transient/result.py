@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._frozen import freeze_arrays
+
 if TYPE_CHECKING:
     import xarray as xr
 
@@ -129,6 +131,9 @@ class TransientResult:
     evaluations: dict[str, int] = field(default_factory=dict)
     wall_time: float = float("nan")
 
+    def __post_init__(self):
+        freeze_arrays(self)
+
     # ----------------------------------------------------------------- sizes and axes
     @property
     def elements(self) -> int:
@@ -162,7 +167,7 @@ class TransientResult:
         return self.x + self.ship_distance[:, None]
 
     def summary(self) -> dict[str, Any]:
-        """The keys of ``cablebody simulate --json`` (SI: N, rad, s)."""
+        """The keys of ``cablebody transient --json`` (SI: N, rad, s)."""
         top = self.top_tension
         return {
             "final_top_tension": float(top[-1]),
@@ -179,7 +184,7 @@ class TransientResult:
     # ----------------------------------------------------------------- output
     def to_dataset(self) -> xr.Dataset:
         """The histories as an :class:`xarray.Dataset` over time, node and element."""
-        from .dataset import transient_dataset
+        from ..io.transient import transient_dataset
 
         return transient_dataset(self)
 

@@ -1,4 +1,4 @@
-"""``simulate(case)``: integrate the linked-element cable through the ship's manoeuvre.
+"""``transient(case)``: integrate the linked-element cable through the ship's manoeuvre.
 
 The *solver* of the transient: build the model (:mod:`.model`), start from its exact steady
 tow at the initial speed (:mod:`.equilibrium`), integrate with ``scipy.integrate.solve_ivp``
@@ -13,13 +13,13 @@ import sys
 import time as clock
 import warnings
 from itertools import pairwise
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
-from pydantic import ValidationError
 from scipy.integrate import solve_ivp
 
 from ..settings.simulation import SimulationSettings
+from ..verbs import apply_overrides, check_equilibrium
 from .equilibrium import discrete_equilibrium, statics_seed
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import integrator
@@ -28,23 +28,9 @@ from .result import SlackEvent, TransientResult
 
 if TYPE_CHECKING:
     from ..case import Case
+    from ..statics import StaticsResult
 
-__all__ = ["output_times", "simulate"]
-
-
-def _settings(case: Case, overrides: dict[str, Any]) -> SimulationSettings:
-    from ..case import CaseError, format_validation_error
-
-    base = case.simulation or SimulationSettings()
-    if not overrides:
-        return base
-    try:
-        return SimulationSettings.model_validate(
-            {**base.model_dump(exclude_none=True), **overrides}
-        )
-    except ValidationError as error:
-        message = format_validation_error(error)
-        raise CaseError(f"simulate: {message.replace('case: ', '', 1)}") from None
+__all__ = ["output_times", "transient"]
 
 
 def output_times(settings: SimulationSettings) -> np.ndarray:
@@ -69,7 +55,7 @@ class _Progress:
         self.bar = tqdm(
             total=end_time,
             unit="s",
-            desc="simulate",
+            desc="transient",
             delay=2.0,
             disable=None if setting == "auto" else False,
             file=sys.stderr,
@@ -101,11 +87,14 @@ class _Progress:
             self.bar.close()
 
 
-def _initial_state(model: LinkedElementModel, case: Case, initial_state) -> np.ndarray:
+def _initial_state(
+    model: LinkedElementModel, case: Case, initial_state, equilibrium=None
+) -> np.ndarray:
     n = model.elements
     if initial_state is None:
         speed = model.profile.initial_speed
-        equilibrium = discrete_equilibrium(model, speed, statics_seed(case, n))
+        seed = statics_seed(case, n, equilibrium)
+        equilibrium = discrete_equilibrium(model, speed, seed)
         return np.concatenate([equilibrium.angle, np.zeros(n)])
     angles, rates = (np.asarray(part, float) for part in initial_state)
     if angles.shape != (n,) or rates.shape != (n,):
@@ -132,7 +121,13 @@ def _slack_event(model: LinkedElementModel, time: float, state: np.ndarray, goin
     ), float(tension[index_from_top])
 
 
-def simulate(case: Case, *, initial_state=None, **settings) -> TransientResult:
+def transient(
+    case: Case,
+    *,
+    equilibrium: StaticsResult | None = None,
+    initial_state=None,
+    **overrides,
+) -> TransientResult:
     """Integrate the towed cable of ``case`` through its ship speed history.
 
     Parameters
@@ -140,12 +135,15 @@ def simulate(case: Case, *, initial_state=None, **settings) -> TransientResult:
     case : Case
         A towed case; ``[tow] speed`` may be a profile (constant, linear, parabolic, table,
         or a Python callable). ``[simulation]`` gives the settings.
+    equilibrium : StaticsResult, optional
+        The statics of ``case`` (at the initial speed), if already solved: the first guess
+        of the discrete model's exact steady tow.
     initial_state : (angles, rates), optional
         Element angles (rad) and rates (rad/s), each shape ``(n,)`` from the free end up.
         Default: the discrete model's exact steady tow at the initial speed.
-    **settings
-        Overrides of :class:`SimulationSettings` fields (``elements=40``,
-        ``end_time="900 s"``, ``method="RK45"``, ...), units allowed.
+    **overrides
+        Overrides of the case's ``[simulation]`` settings (:class:`SimulationSettings`:
+        ``elements=40``, ``end_time="900 s"``, ``method="RK45"``, ...), units allowed.
 
     Returns
     -------
@@ -160,10 +158,12 @@ def simulate(case: Case, *, initial_state=None, **settings) -> TransientResult:
     CaseError
         A setting is wrong.
     """
-    config = _settings(case, settings)
+    case = apply_overrides(case, "transient", overrides)
+    check_equilibrium(case, equilibrium)
+    config = case.simulation or SimulationSettings()
     model = LinkedElementModel.from_case(case, config.elements)
     n = model.elements
-    state = _initial_state(model, case, initial_state)
+    state = _initial_state(model, case, initial_state, equilibrium)
     times = output_times(config)
     method = integrator(config.method, n)
     options = method.options(model)

@@ -1,4 +1,4 @@
-"""``cablebody simulate CASE.toml``: the towed cable in the time domain through a manoeuvre."""
+"""``cablebody transient CASE.toml``: the towed cable in the time domain through a manoeuvre."""
 
 from __future__ import annotations
 
@@ -31,7 +31,7 @@ PLOT_FILES = ("top_tension.png", "angles.png", "snapshots.png", "overview.png")
 
 
 def format_summary(result: TransientResult, source: str | Path) -> str:
-    """The readable summary printed by ``cablebody simulate`` (no newline at the end)."""
+    """The readable summary printed by ``cablebody transient`` (no newline at the end)."""
     summary = result.summary()
     lines = [
         f"{source}: {result.elements} elements, {summary['end_time']:g} s simulated by "
@@ -86,7 +86,7 @@ def _transient_errors(source: Path) -> Iterator[None]:
     try:
         yield
     except TransientError as error:
-        fail(f"{source}: simulate failed: {error}", EXIT_ANALYSIS_FAILED)
+        fail(f"{source}: transient failed: {error}", EXIT_ANALYSIS_FAILED)
     except ValueError as error:  # a towed case is needed, a bad initial state
         fail(f"{source}: {error}", EXIT_BAD_INPUT)
 
@@ -151,7 +151,7 @@ def command(
     initial speed. Angles follow the statics: tangent from the horizontal, pointing from
     the free end to the towing point.
     """
-    from ..transient import simulate
+    from ..transient import transient
 
     case = load_case_or_fail(case_file)
     overrides = {
@@ -161,8 +161,8 @@ def command(
     }
     if json_output:
         overrides.setdefault("progress", False)
-    with one_line_errors(case_file, analysis="simulate"), _transient_errors(case_file):
-        result = simulate(case, **overrides)
+    with one_line_errors(case_file, analysis="transient"), _transient_errors(case_file):
+        result = transient(case, **overrides)
     if plot is not None:
         with writing(plot):
             write_plots(result, plot, title=str(case_file), times=snapshot)

@@ -1,0 +1,169 @@
+"""The frequency-response verb: the force operators of the case's cable (Breslin 1974) and,
+with a ``[buoy]``, the moored buoy's response to waves."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..case import Case, CaseError, Configuration
+from ..errors import LinearisationError, NotApplicableError
+from ..linear import LinearCable
+from ..statics import statics
+from ..statics.result import StaticsResult
+from ..verbs import apply_overrides, check_equilibrium
+from .coupling import buoy_response, natural_frequencies
+from .operators import CableOperators, cable_operators
+from .result import FrequencyResult
+
+__all__ = ["frequency"]
+
+
+def frequency(
+    case: Case,
+    *,
+    equilibrium: StaticsResult | None = None,
+    omega=None,
+    **overrides,
+) -> FrequencyResult:
+    """Force operators of the case's cable and, with a ``[buoy]``, the buoy's response.
+
+    Parameters
+    ----------
+    case : Case
+        An anchored line (``[ends]``: the fairlead is the top, held by the buoy) or a
+        tethered body; the bottom end is held fixed.
+    equilibrium : StaticsResult, optional
+        The statics of ``case``, if already solved.
+    omega : array_like, optional, rad/s
+        Frequencies (the ``[frequency] values``); default those of the case's
+        ``[frequency]`` section.
+    **overrides
+        Fields of the case's ``[frequency]`` settings (``method="segments"``,
+        ``drag="equivalent"``, ``range=[0.1, 2.0]``, ...), as in a case file.
+
+    Returns
+    -------
+    FrequencyResult
+
+    Raises
+    ------
+    CaseError
+        No frequencies, or a bad setting.
+    NotApplicableError
+        A towed case, or a buoy on a configuration other than ``[ends]``.
+    StaticsError, LinearisationError
+        When the equilibrium or the linearised cable has no answer.
+    """
+    if omega is not None:
+        overrides = {**overrides, "values": tuple(np.atleast_1d(np.asarray(omega, float))),
+                     "range": None}
+    elif "values" in overrides or "range" in overrides:
+        overrides = {"range": None, "values": None, **overrides}
+    case = apply_overrides(case, "frequency", overrides)
+    settings = case.frequency
+    if settings is None:
+        raise CaseError("frequency: give the frequencies (a [frequency] section or omega=)")
+    omega = settings.angular_frequencies()
+    if case.buoy is not None and case.configuration is not Configuration.TWO_POINT:
+        raise NotApplicableError(
+            "buoy: a [buoy] is moored by a line between [ends] (its fairlead)"
+        )
+    if case.configuration is Configuration.TOWED:
+        raise NotApplicableError(
+            "frequency: the force operators need an anchored bottom end ([ends] or [tether]);"
+            " a towed case has none"
+        )
+    equilibrium = check_equilibrium(case, equilibrium) or statics(case)
+    drag = "jacobian" if settings.drag == "equivalent" else settings.drag
+    cable = LinearCable.from_statics(
+        equilibrium,
+        drag=drag,
+        rotating_stream=settings.rotating_stream,
+        wall_tension=settings.wall_tension,
+    )
+    options = {
+        "method": settings.method,
+        "segments": settings.segments,
+        "rtol": settings.rtol,
+        "points": settings.points,
+    }
+    equivalent = settings.drag == "equivalent"
+    buoy = case.buoy
+    if not equivalent or buoy is None:
+        operators = cable_operators(
+            cable, omega, equivalent_amplitude=settings.amplitude if equivalent else None, **options
+        )
+    else:
+        operators = _coupled_equivalent(cable, buoy, omega, settings, options)
+    response = None
+    frequencies = None
+    heave = None
+    if buoy is not None:
+        top_force = equilibrium.top_force  # of the cable on the buoy (the top support)
+        response = buoy_response(buoy, omega, operators.impedance, top_force, equilibrium.top_angle)
+
+        def impedance_at(w: float) -> np.ndarray:
+            return cable.end_impedance(np.array([1j * w]), **options)[0]
+
+        frequencies = natural_frequencies(buoy, impedance_at, top_force)
+        heave = float(natural_frequencies(buoy, impedance_at, top_force, dofs=(1,))[0])
+    return FrequencyResult(
+        case=case,
+        equilibrium=equilibrium,
+        cable=operators,
+        buoy=response,
+        natural_frequencies=frequencies,
+        heave_natural_frequency=heave,
+        drag=settings.drag,
+    )
+
+
+def _coupled_equivalent(cable, buoy, omega, settings, options) -> CableOperators:
+    """Equivalent linearisation about the buoy's own motion in waves of given amplitude.
+
+    The operators (and so the RAOs, which are per unit wave amplitude of the system
+    linearised at ``wave_amplitude``) are iterated with the buoy; the dynamic state along
+    the cable reported is that of the Jacobian linearisation.
+    """
+    from ..linear.equivalent import equivalent_response
+
+    base = cable_operators(cable, omega, **options)
+    equilibrium = cable.equilibrium.result
+    a = settings.wave_amplitude
+    impedance = base.impedance.copy()
+    iterations = np.zeros(omega.size, int)
+    for i, w in enumerate(omega):
+        k = impedance[i]
+        motion = None
+        for _ in range(50):
+            rao = buoy_response(buoy, [w], k[None], equilibrium.top_force, equilibrium.top_angle)
+            new_motion = a * rao.attachment_motion[0]
+            if motion is not None and np.max(np.abs(new_motion - motion)) <= 1e-6 * np.max(
+                np.abs(new_motion)
+            ):
+                break
+            motion = new_motion
+            solved = equivalent_response(cable, w, motion, "in-plane", "top", settings.segments)
+            k = solved.response.impedance[0]
+            iterations[i] += solved.iterations
+        else:
+            raise LinearisationError(
+                f"the buoy and the equivalent linearisation did not settle at omega = {w:.6g} rad/s"
+            )
+        impedance[i] = k
+    from .operators import _top_values
+
+    top_tension, top_angle = _top_values(cable, impedance)
+    return CableOperators(
+        omega=base.omega,
+        impedance=impedance,
+        lateral_impedance=base.lateral_impedance,
+        top_tension=top_tension,
+        top_angle=top_angle,
+        arc_length=base.arc_length,
+        tension=base.tension,
+        angle=base.angle,
+        displacement=base.displacement,
+        iterations=iterations,
+        static_impedance=base.static_impedance,
+    )

@@ -1,0 +1,127 @@
+"""The one table of units and long names of every variable cablebody puts in a Dataset.
+
+Every builder in :mod:`cablebody.io` labels its variables and coordinates from
+:data:`VARIABLES` (through :func:`cablebody.io.datasets.labelled_dataset`), so that a name
+means one thing, in one unit, in every Dataset: ``tension`` is the effective tension in N
+in a statics profile and in a transient history alike, and the frequency response's
+tension per unit top motion (N/m) is ``dynamic_tension``. A name that is not in the table
+is an error (a defect of the builder), not an unlabelled variable.
+
+The only names not in the table are those a Dataset declares itself: the swept case
+parameters of a sweep or a stability map (named by their dotted path, with the SI unit of
+the case field) and the outputs of a sweep (each :class:`~cablebody.sweep.Output` carries
+its units and long name).
+
+Units follow CF: ``"1"`` for a dimensionless number or a count, ``""`` for text (labels,
+error messages).
+"""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+from typing import NamedTuple
+
+__all__ = ["FAMILIES", "VARIABLES", "Variable"]
+
+
+class Variable(NamedTuple):
+    """The attributes of one Dataset variable: ``units`` (CF string) and ``long_name``."""
+
+    units: str
+    long_name: str
+
+    def attrs(self) -> dict[str, str]:
+        return {"units": self.units, "long_name": self.long_name}
+
+
+#: The two families of stability roots (a variable per family in the stability Datasets).
+FAMILIES = ("longitudinal", "lateral")
+
+_ALONG_THE_CABLE = {
+    "s": Variable("m", "unstretched arc length from the bottom end"),
+    "x": Variable("m", "horizontal position (along the stream)"),
+    "z": Variable("m", "height (positive up)"),
+    "tension": Variable("N", "effective tension"),
+    "wall_tension": Variable("N", "wall (true) tension"),
+    "angle": Variable("rad", "tangent angle from +x, pointing from the bottom end to the top"),
+}
+
+_SEGMENTS = {
+    "segment": Variable("1", "segment number from the bottom end"),
+    "start": Variable("m", "arc length of the segment's lower end"),
+    "length": Variable("m", "segment length"),
+    "mean_angle": Variable("rad", "arc-length mean of the tangent angle over the segment"),
+    "mean_tension": Variable("N", "arc-length mean of the effective tension over the segment"),
+    "tension_gradient": Variable("N/m", "mean dT/ds over the segment"),
+}
+
+_TRANSIENT = {
+    "time": Variable("s", "time"),
+    "node": Variable("1", "node number from the free end"),
+    "element": Variable("1", "element number from the free end"),
+    "s_node": Variable("m", "arc length of the node from the free end"),
+    "s_element": Variable("m", "arc length of the element's mid-point from the free end"),
+    "x_earth": Variable("m", "horizontal position in the earth frame"),
+    "angular_rate": Variable("rad/s", "rate of change of the element angle"),
+    "top_tension": Variable("N", "magnitude of the top tension"),
+    "top_tension_horizontal": Variable("N", "horizontal component of the top tension"),
+    "top_tension_vertical": Variable("N", "vertical component of the top tension"),
+    "top_angle": Variable("rad", "angle of the top tension from +x"),
+    "ship_speed": Variable("m/s", "tow speed"),
+    "ship_distance": Variable("m", "distance run by the ship since t = 0"),
+}
+
+_FREQUENCY = {
+    "omega": Variable("rad/s", "angular frequency"),
+    "force": Variable("", "component of the force on the top support"),
+    "motion": Variable("", "component of the top motion"),
+    "dof": Variable("", "degree of freedom of the buoy"),
+    "force_velocity": Variable(
+        "N s/m", "force on the top support per unit top velocity (Breslin's dX/dxdot, ...)"
+    ),
+    "force_displacement": Variable("N/m", "force on the top support per unit top displacement"),
+    "lateral_force_displacement": Variable(
+        "N/m", "out-of-plane force per unit out-of-plane top displacement"
+    ),
+    "dynamic_top_tension": Variable("N/m", "top tension amplitude per unit top displacement"),
+    "dynamic_tension": Variable("N/m", "dynamic tension along the cable per unit top motion"),
+    "dynamic_angle": Variable("rad/m", "dynamic angle along the cable per unit top motion"),
+    "rao": Variable("m/m, m/m, rad/m", "buoy response per unit wave amplitude"),
+    "top_tension_per_wave": Variable("N/m", "top tension amplitude per unit wave amplitude"),
+}
+
+
+def _stability() -> dict[str, Variable]:
+    table = {
+        "root": Variable("1", "root number, least damped first"),
+        "error": Variable("", "why the analysis failed at this point (empty where it did not)"),
+        "point": Variable("1", "point number"),
+    }
+    for family in FAMILIES:
+        table.update(
+            {
+                f"{family}_growth_rate": Variable(
+                    "1/s", f"{family} root lambda (growth rate + i angular frequency)"
+                ),
+                f"{family}_frequency": Variable("Hz", f"frequency of the {family} root"),
+                f"{family}_damping_ratio": Variable("1", f"damping ratio of the {family} root"),
+                f"{family}_margin": Variable("1/s", f"largest real part of the {family} roots"),
+                f"margin_{family}": Variable("1/s", f"largest real part of the {family} roots"),
+                f"frequency_{family}": Variable(
+                    "Hz", f"frequency of the least-damped {family} root"
+                ),
+                f"stable_{family}": Variable("1", f"{family} family stable (1) or not (0)"),
+                f"{family}_critical_growth_rate": Variable(
+                    "1/s", f"the {family} root at neutral stability"
+                ),
+            }
+        )
+    return table
+
+
+#: Name -> :class:`Variable` (units, long_name), for every variable and coordinate of the
+#: Datasets of statics, segments, transient, frequency response, stability roots, root
+#: loci, critical points, stability maps and sweeps.
+VARIABLES = MappingProxyType(
+    {**_ALONG_THE_CABLE, **_SEGMENTS, **_TRANSIENT, **_FREQUENCY, **_stability()}
+)

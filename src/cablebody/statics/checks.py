@@ -1,0 +1,179 @@
+"""Checks of a solved equilibrium against what the model leaves out: warnings, not errors.
+
+The statics solves the cable equations as posed; some answers are valid solutions of those
+equations but lie where the model does not hold. Each such answer comes with one warning
+of its own class (one line: how far, and where), so that a script can filter or escalate
+one kind without silencing the others:
+
+* :class:`AboveSurfaceWarning`: part of a cable in a liquid rises above the free surface
+  (it is still given the liquid's weight and drag).
+* :class:`SeabedWarning`: a two-point line passes below the ``[seabed]`` it rests on
+  (the seabed is only modelled where the line touches down).
+* :class:`BelowAnchorWarning` (a :class:`SeabedWarning`): a two-point line with no
+  ``[seabed]`` hangs below its lower end. That is right for an anchor on a pile or a rock,
+  but an anchor on the seabed would have that chain buried: declare ``[seabed]``.
+* :class:`LargeStrainWarning`: the strain ``T/EA`` exceeds :data:`LARGE_STRAIN`, where a
+  linear-elastic ``EA`` no longer describes a real rope or chain.
+* :class:`CurrentTableWarning`: the cable reaches beyond the levels of its current table,
+  where the current is held at the table's end value.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+
+import numpy as np
+
+from ..case import Case, Configuration
+from ..environment import CurrentProfile
+
+__all__ = [
+    "LARGE_STRAIN",
+    "LIQUID_DENSITY",
+    "AboveSurfaceWarning",
+    "BelowAnchorWarning",
+    "CurrentTableWarning",
+    "LargeStrainWarning",
+    "SeabedWarning",
+    "check_equilibrium",
+]
+
+#: A fluid denser than this is a liquid, with a free surface the cable may not cross, kg/m^3.
+LIQUID_DENSITY = 100.0
+
+#: Strain ``T/EA`` above which the linear-elastic model is not credible (synthetic ropes
+#: reach about 10-20 % at break, steel wire and chain 1-3 %; beyond this the stretch, and
+#: the drag on the stretched length, are extrapolated far outside any rope's linear range).
+LARGE_STRAIN = 0.10
+
+#: Distances below this fraction of the cable's length are round-off, not a finding.
+_TOLERANCE = 1e-6
+
+
+class AboveSurfaceWarning(UserWarning):
+    """Part of a cable in a liquid lies above the free surface (modelled as submerged)."""
+
+
+class SeabedWarning(UserWarning):
+    """A two-point line passes below its seabed (declared, or presumed at the anchor)."""
+
+
+class BelowAnchorWarning(SeabedWarning):
+    """A two-point line without ``[seabed]`` hangs below its lower end."""
+
+
+class LargeStrainWarning(UserWarning):
+    """The strain exceeds :data:`LARGE_STRAIN`: the linear-elastic ``EA`` is extrapolated."""
+
+
+class CurrentTableWarning(UserWarning):
+    """The cable reaches beyond its current table, where the current is held constant."""
+
+
+def check_equilibrium(case: Case, s: np.ndarray, z: np.ndarray, tension: np.ndarray) -> None:
+    """Warn about a solved shape where the model does not hold (see the module docstring).
+
+    Parameters
+    ----------
+    case : Case
+    s : ndarray, shape (n,), m
+        Unstretched arc length from the bottom end.
+    z : ndarray, shape (n,), m
+        Height at ``s``.
+    tension : ndarray, shape (n,), N
+        Effective tension at ``s``.
+    """
+    _warn_if_above_the_surface(case, z)
+    _warn_if_below_the_seabed(case, s, z)
+    _warn_if_strain_is_large(case, s, tension)
+    _warn_if_beyond_the_current_table(case, z)
+
+
+def _warn(message: str, category: type[Warning]) -> None:
+    """Warn, attributed to the first caller outside cablebody (the user's own line)."""
+    level, frame = 2, sys._getframe(1)  # stacklevel 1 is this function, 2 its caller
+    while frame is not None and frame.f_globals.get("__name__", "").startswith("cablebody"):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(message, category, stacklevel=level)
+
+
+def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
+    fluid = case.fluid
+    highest = float(np.max(z))
+    margin = _TOLERANCE * case.cable.length
+    if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + margin:
+        _warn(
+            f"part of the cable lies above the free surface (up to z = {highest:.6g} m, "
+            f"surface at {fluid.free_surface:.6g} m): it is modelled as submerged, with "
+            "its weight in the liquid and the liquid's drag",
+            AboveSurfaceWarning,
+        )
+
+
+def _warn_if_below_the_seabed(case: Case, s: np.ndarray, z: np.ndarray) -> None:
+    if case.configuration is not Configuration.TWO_POINT:
+        return
+    (_, z_anchor), (_, z_fairlead) = case.ends.anchor, case.ends.fairlead
+    lowest = int(np.argmin(z))
+    margin = _TOLERANCE * case.cable.length
+    if case.seabed is not None:  # the seabed is at the anchor's depth
+        depth_below = z_anchor - float(z[lowest])
+        if depth_below > margin:
+            _warn(
+                f"the line passes {depth_below:.3g} m below the seabed (z = {z_anchor:.6g} m), "
+                f"lowest at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: "
+                "the seabed is modelled only where the line touches down",
+                SeabedWarning,
+            )
+        return
+    end, z_end = ("anchor", z_anchor) if z_anchor <= z_fairlead else ("fairlead", z_fairlead)
+    depth_below = z_end - float(z[lowest])
+    if depth_below > margin:
+        _warn(
+            f"the line hangs {depth_below:.3g} m below its {end} (z = {z_end:.6g} m), lowest "
+            f"at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: right for an "
+            "anchor on a pile or a rock, but if the seabed is there that chain is buried; "
+            "declare [seabed] to let the line rest on it",
+            BelowAnchorWarning,
+        )
+
+
+def _warn_if_strain_is_large(case: Case, s: np.ndarray, tension: np.ndarray) -> None:
+    stiffness = case.cable.axial_stiffness
+    if stiffness is None:
+        return
+    largest = int(np.argmax(tension))
+    strain = float(tension[largest]) / stiffness
+    if strain > LARGE_STRAIN:
+        _warn(
+            f"the cable is stretched by up to {strain:.3g} ({100 * strain:.3g} %, at "
+            f"s = {s[largest]:.6g} m, tension {tension[largest]:.6g} N, EA {stiffness:.6g} N): "
+            f"beyond {100 * LARGE_STRAIN:g} % a linear-elastic EA does not describe a real "
+            "rope, so the stretched shape is an extrapolation",
+            LargeStrainWarning,
+        )
+
+
+def _warn_if_beyond_the_current_table(case: Case, z: np.ndarray) -> None:
+    current = case.fluid.current
+    if not isinstance(current, CurrentProfile):
+        return
+    levels = current.levels
+    margin = _TOLERANCE * case.cable.length
+    by_depth = current.depth is not None
+    ends = (
+        (float(np.min(z)), levels[0], "below", "last depth" if by_depth else "lowest level"),
+        (float(np.max(z)), levels[-1], "above", "first depth" if by_depth else "highest level"),
+    )
+    for reached, level, side, name in ends:
+        outside = reached < level - margin if side == "below" else reached > level + margin
+        if not outside:
+            continue
+        where = f"depth {-reached:.6g} m" if by_depth else f"z = {reached:.6g} m"
+        table_end = f"{-level + 0.0:.6g} m" if by_depth else f"z = {level:.6g} m"
+        _warn(
+            f"the cable reaches {where}, {side} its current table's {name} ({table_end}): "
+            f"the current there is held at {float(current.speed_at(level)):.6g} m/s",
+            CurrentTableWarning,
+        )
