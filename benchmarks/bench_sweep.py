@@ -62,9 +62,9 @@ def run(name, case, grid, analysis, outputs, cores, cluster_address):
                                           executor=DaskExecutor(cluster_address),
                                           progress=False))
     runs[f"dask ({cores} workers)"] = dask_time
-    xr.testing.assert_identical(serial, processes)
-    xr.testing.assert_identical(serial, dask)
-    failed = int(serial.attrs["failed_points"])
+    xr.testing.assert_identical(serial.dataset, processes.dataset)
+    xr.testing.assert_identical(serial.dataset, dask.dataset)
+    failed = serial.summary()["failed"]
     print(f"  {'executor':22} {'wall (s)':>9} {'per point (ms)':>15} {'speed-up':>9}")
     for label, seconds in runs.items():
         print(f"  {label:22} {seconds:9.2f} {1e3 * seconds / points:15.2f} "

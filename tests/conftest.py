@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import tempfile
 import tomllib
 from pathlib import Path
 
@@ -12,8 +13,12 @@ from scipy.integrate import quad
 
 os.environ.setdefault("PYTHONBREAKPOINT", "0")  # MoorPy calls breakpoint() (PEERS.md)
 os.environ.setdefault("MPLBACKEND", "Agg")
+# Unit factors are memoised in a cache file (cablebody.units): keep the suite's own, away
+# from the user's, and the same for every subprocess the tests start.
+os.environ.setdefault("CABLEBODY_CACHE_DIR", tempfile.mkdtemp(prefix="cablebody-cache-"))
 
-DATA = Path(__file__).parent / "data"
+# The published reference numbers: package data, read by the demo report too (one copy).
+DATA = Path(__file__).parent.parent / "src" / "cablebody" / "data" / "reference"
 EXAMPLES = Path(__file__).parent.parent / "examples"
 
 

@@ -148,3 +148,168 @@ def test_point_with_wrong_number_of_coordinates(tmp_path, anchor):
     )
     with pytest.raises(cb.CaseError, match=r"ends\.anchor: expected a point \[x, z\]"):
         cb.load_case(path)
+
+
+# --------------------------------------------------------------------------- issue 9
+# Bad input a new user hit (review newcomer-2026-12, sections 5-7): each gives one line
+# naming the field and what is expected, and nothing is computed.
+
+
+def _load_error(tmp_path, text) -> str:
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(cb.CaseError) as info:
+        cb.load_case(path)
+    message = str(info.value)
+    assert "\n" not in message
+    assert message.startswith(f"{path}: ")
+    return message
+
+
+def _with_current(table: str) -> str:
+    return _mutate(TOWED, 'density = "1025 kg/m^3"', f'density = "1025 kg/m^3"\ncurrent = {table}')
+
+
+@pytest.mark.parametrize(
+    ("table", "says"),
+    [
+        # the reviewer's reproducer (b29): accepted, with a changed answer
+        (
+            '{ depth = ["0 m", "200 m", "100 m"], speed = ["0.5 m/s", "0.2 m/s", "0 m/s"] }',
+            "the 'depth' levels must be in order, increasing or decreasing, without repeats "
+            "(got [0, 200, 100] m)",
+        ),
+        (  # b31: a depth above the surface
+            '{ depth = ["-50 m", "100 m", "300 m"], speed = ["0.5 m/s", "0.2 m/s", "0 m/s"] }',
+            "'depth' is measured down from the surface and cannot be negative",
+        ),
+        (  # b30: the message dumped the dict
+            '{ depth = ["0 m", "100 m"], speed = ["0.5 m/s", "0.2 m/s", "0 m/s"] }',
+            "the 'depth' and 'speed' lists differ in length (2 levels, 3 speeds)",
+        ),
+        (
+            '{ z = [0, -50, 10], speed = [0.5, 0.2, 0.1] }',
+            "the 'z' levels must be in order",
+        ),
+        (
+            '{ depth = ["0 m", "100 kg"], speed = ["0.5 m/s", "0.2 m/s"] }',
+            "current table field 'depth[1]': expected a length",
+        ),
+        (
+            '{ depth = ["0 m", "100 m"], sped = ["0.5 m/s", "0.2 m/s"] }',
+            "current table field 'sped': unknown field",
+        ),
+    ],
+    ids=["out-of-order", "negative-depth", "length-mismatch", "z-out-of-order", "unit", "typo"],
+)
+def test_bad_current_table_is_refused(tmp_path, table, says):
+    message = _load_error(tmp_path, _with_current(table))
+    assert "fluid.current: " in message
+    assert says in message
+    assert "{'depth'" not in message  # no dict dump
+
+
+def test_current_table_in_either_order_is_the_same_stream(tmp_path):
+    """A table listed from the seabed up is the same stream as from the surface down: the
+    statics are identical (the table is sorted once; no tolerance needed)."""
+    down = '{ depth = ["0 m", "100 m", "300 m"], speed = ["0.5 m/s", "0.2 m/s", "0 m/s"] }'
+    up = '{ depth = ["300 m", "100 m", "0 m"], speed = ["0 m/s", "0.2 m/s", "0.5 m/s"] }'
+    results = []
+    for name, table in (("down", down), ("up", up)):
+        path = tmp_path / f"{name}.toml"
+        path.write_text(_with_current(table))
+        results.append(cb.statics(cb.load_case(path)).summary())
+    assert results[0] == results[1]
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "says"),
+    [
+        # b50: weight in water 50 N/m > weight in air 26.49 N/m
+        (
+            'weight_in_water = "17.76 N/m"',
+            'weight_in_water = "50 N/m"',
+            "cable: weight_in_water (50 N/m) exceeds the weight in air (26.49 N/m",
+        ),
+        # the same through mass_per_length: 2.7 kg/m x 9.81 = 26.487 N/m
+        (
+            'weight_in_air = "26.49 N/m"',
+            'mass_per_length = "2.7 kg/m"',
+            None,
+        ),
+    ],
+    ids=["weight-in-air", "mass-per-length"],
+)
+def test_weight_in_water_above_weight_in_air_is_refused(tmp_path, old, new, says):
+    text = _mutate(TOWED, old, new)
+    if says is None:  # mass given: 50 N/m in water against m g = 26.487 N/m in air
+        text = _mutate(text, 'weight_in_water = "17.76 N/m"', 'weight_in_water = "50 N/m"')
+        says = f"cable: weight_in_water (50 N/m) exceeds the weight in air ({2.7 * 9.81:.6g} N/m"
+    message = _load_error(tmp_path, text)
+    assert says in message
+    assert "negative" in message
+
+
+def test_weight_in_water_equal_to_weight_in_air_is_accepted():
+    """No buoyancy (a cable in vacuum, or a measured weight with the buoyancy neglected)."""
+    cable = cb.Cable(length=10.0, diameter=0.01, weight_in_air=5.0, weight_in_water=5.0)
+    assert cable.properties(1.225, 9.81).weight_in_fluid == 5.0
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "field", "says"),
+    [
+        ('length = "300 m"', "length = 1e300", "cable.length", "(magnitude up to 1e+06 m)"),
+        ('speed = "0.566 m/s"', "speed = 1e300", "tow.speed", "(up to 1000 m/s)"),
+        (
+            'density = "1025 kg/m^3"',
+            "density = 1e300",
+            "fluid.density",
+            "(magnitude up to 100000 kg/m^3)",
+        ),
+        ('diameter = "33.2 mm"', 'diameter = "1 km"', "cable.diameter", "(magnitude up to 10 m)"),
+    ],
+    ids=["length", "speed", "density", "diameter"],
+)
+def test_absurd_magnitudes_are_refused_with_the_plausible_range(tmp_path, old, new, field, says):
+    """The reviewer's b32-b34: a length of 1e300 m ran (300-digit output) and a speed or
+    density of 1e300 overflowed into a physical-sounding verdict."""
+    message = _load_error(tmp_path, _mutate(TOWED, old, new))
+    assert f"{field}: " in message
+    assert "beyond the plausible range" in message
+    assert says in message
+
+
+def test_catenary_method_on_a_towed_case_is_refused(tmp_path):
+    """b43: statics.method = "catenary" was silently replaced by shooting."""
+    message = _load_error(tmp_path, TOWED + '\n[statics]\nmethod = "catenary"\n')
+    assert f"{tmp_path / 'bad.toml'}: statics.method: 'catenary' solves lines between two " \
+        "points ([ends]) only" in message
+    assert "towed" in message
+
+
+TABLE_FORM = '{ profile = "table", time = ["0 s", "100 s"], speed = ["0.566 m/s", "1.0 m/s"] }'
+
+
+@pytest.mark.parametrize(
+    "speed",
+    [
+        '{ profile = "table", table = [["0 s", "0.566 m/s"], ["100 s", "1.0 m/s"]] }',
+        '[["0 s", "0.566 m/s"], ["100 s", "1.0 m/s"]]',
+        '{ profile = "table", time = ["0 s"], speed = ["0.566 m/s"] }',
+    ],
+    ids=["readme-pairs-in-table", "bare-pairs", "one-point"],
+)
+def test_speed_table_errors_show_the_right_form(tmp_path, speed):
+    """t07/t11: the README's old `table = [[t, V]]` spelling failed with messages that did
+    not show the form the code reads."""
+    message = _load_error(tmp_path, _mutate(TOWED, 'speed = "0.566 m/s"', f"speed = {speed}"))
+    assert "tow.speed: " in message
+    assert TABLE_FORM in message
+
+
+def test_the_form_shown_for_a_speed_table_is_valid(tmp_path):
+    path = tmp_path / "table.toml"
+    path.write_text(_mutate(TOWED, 'speed = "0.566 m/s"', f"speed = {TABLE_FORM}"))
+    profile = cb.load_case(path).tow.speed_profile
+    assert profile.speed(0.0) == pytest.approx(0.566) and profile.speed(100.0) == 1.0

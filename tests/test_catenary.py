@@ -507,3 +507,40 @@ def _certainly_feasible(span, height, length, weight, compliance, seabed):
 def _certainly_infeasible(span, height, length, compliance, seabed):
     chord = math.hypot(span, height)
     return (compliance == 0 and chord > length * (1 + 1e-12)) or (seabed and height < 0)
+
+
+# --------------------------------------------------------------------------- issue 9
+@pytest.mark.parametrize("compliance", [0.0, 1e-6], ids=["inextensible", "elastic"])
+def test_pile_up_message_gives_the_longest_feasible_line(compliance):
+    """The reviewer's e15: 1000 m of line on a seabed, span 200 m, fairlead 78 m up. The
+    longest line that reaches is the L-shape: the span along the seabed plus a vertical leg
+    rising l + C w l^2/2 = 78 m under its own weight (inextensible: 200 + 78 = 278 m). Just
+    below that length the line solves, just above it is refused (1e-6 either side: far
+    beyond the solve's 1e-12 tolerance)."""
+    span, height, weight = 200.0, 78.0, 300.0
+    leg = height if compliance == 0 else (math.sqrt(1 + 2 * compliance * weight * height) - 1) / (
+        compliance * weight
+    )
+    longest = span + leg
+    with pytest.raises(NoEquilibriumError, match="pile up") as info:
+        solve_catenary(span, height, 1000.0, weight, compliance=compliance, seabed=True)
+    assert f"at most {longest:.6g} m reaches it" in str(info.value)
+    fits = solve_catenary(
+        span, height, longest * (1 - 1e-6), weight, compliance=compliance, seabed=True
+    )
+    assert fits.length_on_seabed > 0
+    with pytest.raises(NoEquilibriumError, match="pile up"):
+        solve_catenary(span, height, longest * (1 + 1e-6), weight, compliance=compliance,
+                       seabed=True)
+
+
+def test_taut_inextensible_message_tells_the_two_lengths_apart():
+    """e14: "(214.672 m) ... (214.672 m)". A line 1e-7 m shorter than its chord: the message
+    prints 12 digits and the difference."""
+    span, height = 200.0, 78.0
+    chord = math.hypot(span, height)
+    with pytest.raises(NoEquilibriumError) as info:
+        solve_catenary(span, height, chord - 1e-7, 300.0)
+    message = str(info.value)
+    assert f"{chord - 1e-7:.12g} m" in message and f"{chord:.12g} m" in message
+    assert "length - chord = -1e-07 m" in message

@@ -19,6 +19,7 @@ from typer.testing import CliRunner
 
 import cablebody as cb
 from cablebody.cli import app
+from cablebody.commands.common import significant
 
 from conftest import EXAMPLES
 
@@ -60,11 +61,11 @@ def test_summary_names_ends_angles_and_lengths():
     solved = cb.statics(cb.load_case(HA))
     text = result.stdout
     assert "towed cable of 300 m" in text
-    assert f"{solved.top_tension:.2f} N" in text
+    assert f"{solved.top_tension:.2f} N" in text  # 4840.76: six significant digits
     assert f"{solved.top_angle:.5f} rad" in text
     assert f"{math.degrees(solved.top_angle):.3f} deg" in text
-    assert f"{solved.layback:.3f} m" in text
-    assert f"{solved.depth:.3f} m" in text
+    assert f"{significant(solved.layback)} m" in text
+    assert f"{significant(solved.depth)} m" in text
     assert "top (towing point)" in text and "bottom (free end)" in text
     assert "solved by shooting" in text
     assert "on seabed" not in text
@@ -75,7 +76,7 @@ def test_summary_of_a_seabed_case_gives_the_length_on_the_seabed():
     assert result.exit_code == 0, result.output
     solved = cb.statics(cb.load_case(MOORING))
     (line,) = [line for line in result.stdout.splitlines() if "length on seabed" in line]
-    assert line.split()[-2:] == [f"{solved.length_on_seabed:.3f}", "m"]
+    assert line.split()[-2:] == [significant(solved.length_on_seabed), "m"]
     assert "top (fairlead)" in result.stdout and "bottom (anchor)" in result.stdout
 
 
@@ -225,8 +226,11 @@ def test_demo_reports_a_failed_case_and_goes_on(tmp_path, monkeypatch):
     out = tmp_path / "report"
     result = run("demo", "--out", out, "--case", "kite_tethered", "--case", "towed_body")
     assert result.exit_code == 1
-    (line,) = result.stderr.splitlines()
+    (line,) = [line for line in result.stderr.splitlines() if line.startswith("error:")]
     assert line.startswith("error: kite_tethered: statics failed: ")
+    # One progress line per case as it goes, the failed one marked.
+    assert "[1/2] kite_tethered: statics ... failed (" in result.stderr
+    assert "[2/2] towed_body: statics ... done (" in result.stderr
     summary = json.loads((out / "summary.json").read_text())
     assert set(summary["statics"]["kite_tethered"]) == {"error"}
     assert summary["statics"]["towed_body"]["configuration"] == "towed"

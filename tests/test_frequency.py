@@ -371,15 +371,20 @@ def test_python_interface_and_dataset(tmp_path):
     case = cb.load_case(EXAMPLES / "buoy_catenary_mooring.toml")
     result = cb.frequency(case, omega=[0.3, 0.8])
     dataset = result.to_dataset()
-    assert dataset["force_velocity"].shape == (2, 2, 2, 2)
+    assert dataset["force_velocity"].shape == (2, 2, 2)
     assert dataset["rao"].attrs["units"].startswith("m/m")
     np.testing.assert_allclose(
-        dataset["force_velocity"].sel(force="X", motion="z", part="imag").values,
+        dataset["force_velocity"].sel(force="X", motion="z").values.imag,
         result.velocity_operators[:, 0, 1].imag,
     )
     from cablebody.io.datasets import write_netcdf
 
     write_netcdf(dataset, tmp_path / "fr.nc")
-    figures = result.plot(tmp_path / "figures")
-    assert set(figures) == {"force_operators", "spring_rates", "raos"}
-    assert (tmp_path / "figures" / "raos.png").exists()
+    from matplotlib.figure import Figure
+
+    from cablebody.plotting.frequency import frequency_plot_kinds
+
+    assert frequency_plot_kinds(result) == ("force_operators", "spring_rates", "raos")
+    amplitude, _ = result.plot(ax=Figure(), kind="raos")  # draws, writes nothing
+    surge = amplitude.get_lines()[0].get_ydata()
+    np.testing.assert_array_equal(surge, np.abs(result.buoy.rao[:, 0]))

@@ -71,10 +71,10 @@ def test_out_and_plot(tmp_path):
     with xr.open_dataset(out, engine="scipy") as dataset:
         assert dataset["force_velocity"].attrs["units"] == "N s/m"
         assert dataset.sizes["omega"] == 120
-    assert {p.name for p in plots.iterdir()} == {
-        "force_operators.png",
-        "spring_rates.png",
-        "raos.png",
+    assert {p.name for p in plots.iterdir()} == {  # prefixed with the case's name
+        "buoy_catenary_mooring_force_operators.png",
+        "buoy_catenary_mooring_spring_rates.png",
+        "buoy_catenary_mooring_raos.png",
     }
 
 
@@ -103,3 +103,13 @@ def test_no_frequencies_is_exit_2():
     result = runner.invoke(app, ["frequency", str(EXAMPLES / "chain_catenary.toml")])
     assert result.exit_code == 2
     assert "frequencies" in result.stderr
+
+
+def test_a_case_without_frequency_section_names_the_file_not_the_api():
+    """The review's reproducer: the message named no file and spoke of the API's omega=."""
+    path = EXAMPLES / "hopland_HA_0.566.toml"
+    result = runner.invoke(app, ["frequency", str(path)])
+    assert result.exit_code == 2
+    (line,) = result.stderr.splitlines()
+    assert line.startswith(f"error: {path}: frequency: ") and "[frequency]" in line
+    assert "omega" not in line and "Traceback" not in result.output

@@ -19,9 +19,10 @@ from matplotlib.figure import Figure
 
 import cablebody as cb
 from cablebody.case import case_from_dict
-from cablebody.io.datasets import cablebody_version, statics_dataset, write_netcdf
+from cablebody.io.datasets import cablebody_version, read_netcdf, write_netcdf
 from cablebody.io.embedded import embedded_case, embedded_case_names, embedded_case_text
-from cablebody.plotting.statics import end_names, plot_shape, plot_tension, statics_figure
+from cablebody.io.statics import statics_dataset
+from cablebody.plotting.statics import end_names, plot_shape, plot_statics, plot_tension
 from cablebody.statics.result import StaticsResult
 
 from conftest import EXAMPLES
@@ -46,14 +47,11 @@ def straight_result(case: cb.Case, angle: float = ANGLE, points: int = 11) -> St
         )
 
     s = np.linspace(0.0, length, points)
-    x, z, tension, phi = profile(s)
+    samples = profile(s)
     return StaticsResult(
         case=case,
-        arc_length=s,
-        x=x,
-        z=z,
-        tension=tension,
-        angle=phi,
+        ends=samples[:, [0, -1]],
+        samples=samples,
         length_on_seabed=0.0,
         solver="by hand",
         iterations=3,
@@ -136,9 +134,22 @@ def test_netcdf_round_trip_with_seabed(tmp_path):
     np.testing.assert_array_equal(back["tension"].values, solved.tension)
 
 
-def test_netcdf_refuses_complex_variables(tmp_path):
-    ds = xr.Dataset({"impedance": ("omega", np.array([1 + 2j, 3 - 1j]))})
-    with pytest.raises(TypeError, match=r"impedance.*complex"):
+def test_netcdf_splits_complex_variables_and_reads_them_back(tmp_path):
+    values = np.array([1 + 2j, complex(3.0, -np.inf), complex(np.nan, 0.1), -0.0 - 0.0j])
+    ds = xr.Dataset({"impedance": ("omega", values, {"units": "N/m"})})
+    path = write_netcdf(ds, tmp_path / "complex.nc")
+    raw = xr.load_dataset(path, engine="scipy")
+    assert raw["impedance"].dims == ("omega", "part") and raw["impedance"].dtype == float
+    back = read_netcdf(path)
+    assert back["impedance"].dtype == complex and "part" not in back.dims
+    # Bit for bit, infinities, NaN and signed zeros included.
+    assert back["impedance"].values.tobytes() == values.tobytes()
+    assert back["impedance"].attrs == {"units": "N/m"}
+
+
+def test_netcdf_refuses_a_complex_attribute(tmp_path):
+    ds = xr.Dataset({"x": ("s", [1.0])}, attrs={"root": 1 + 2j})
+    with pytest.raises(TypeError, match=r"attribute 'root'.*complex"):
         write_netcdf(ds, tmp_path / "complex.nc")
     assert not (tmp_path / "complex.nc").exists()
 
@@ -180,7 +191,7 @@ def test_plot_shape_colours_the_cable_by_tension(result):
     assert lines.norm.vmin == result.tension.min() and lines.norm.vmax == result.tension.max()
     assert ax.get_aspect() == 1.0
     labels = [text.get_text() for text in ax.get_legend().get_texts()]
-    assert labels == ["free end", "towing point"]
+    assert labels == ["free surface", "free end", "towing point"]  # in water: the surface
 
 
 def test_plot_shape_draws_the_seabed_at_the_anchor_depth():
@@ -207,8 +218,8 @@ def test_plot_shape_makes_its_own_axes(result):
 
 def test_plot_tension_draws_tension_and_angle_in_degrees(result):
     figure = Figure()
-    tension_ax, angle_ax = plot_tension(result, axes=figure.subplots(2, 1))
-    effective, wall = tension_ax.get_lines()
+    tension_ax, angle_ax = plot_tension(result, ax=figure.subplots(2, 1))
+    effective, wall, _ = tension_ax.get_lines()  # and the zero line
     np.testing.assert_array_equal(effective.get_xdata(), result.arc_length)
     np.testing.assert_array_equal(effective.get_ydata(), result.tension)
     np.testing.assert_array_equal(wall.get_ydata(), result.wall_tension)
@@ -231,7 +242,8 @@ def test_end_names(example, ends):
 
 def test_statics_figure_writes_a_png(result, tmp_path):
     path = tmp_path / "shape.png"
-    figure = statics_figure(result, title="HA at 0.566 m/s")
+    figure = Figure()
+    plot_statics(result, ax=figure, title="HA at 0.566 m/s")
     assert len(figure.axes) == 4  # shape, its colour bar, tension, angle
     figure.savefig(path)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

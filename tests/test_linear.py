@@ -9,19 +9,27 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
+from typing import get_args
 
 import numpy as np
 import pytest
+from scipy.linalg import expm
 
 import cablebody as cb
 from cablebody.linear import (
+    TRANSFERS,
     LinearCable,
+    LinearInputError,
     LinearisationError,
+    SegmentTransfer,
+    Stations,
+    Transfer,
     drag_derivatives,
     equivalent_derivatives,
-    segment_response,
 )
+from cablebody.settings.frequency import FrequencySettings
+from cablebody.settings.stability import StabilitySettings
 from cablebody.statics.catenary import solve_catenary
 
 from conftest import EXAMPLES
@@ -77,6 +85,41 @@ def smooth_in_current():
     )
 
 
+@dataclass(frozen=True, kw_only=True)
+class ScipySegments(Transfer):
+    """A user's transfer: DeLaurier's segments by scipy's Pade ``expm`` and numpy's
+    Householder QR, one growth rate at a time, with none of the package's kernels (closed
+    2 x 2 form, eigen-decomposition, pieces, Gram-Schmidt)."""
+
+    stations: Stations
+
+    @classmethod
+    def _options(cls, cable, options):
+        return {"stations": cable.segments(options.segments)}
+
+    def _tension_scale(self):  # the state scaled as by "segments", to compare the bases
+        return float(np.max(self.stations.tension))
+
+    def _propagate(self, lam, plane, at, scale):
+        a0, a1, a2 = self._coefficients(self.stations, plane, scale)
+        sign = 1.0 if at == "top" else -1.0
+
+        def across(i, basis):
+            h = sign * self.stations.length[i]
+            steps = np.stack([expm(h * (a0[i] + z * a1[i] + z * z * a2[i])) for z in lam])
+            return np.linalg.qr(steps @ basis)
+
+        bases, triangles = self._carry(lam, plane, at, len(self.stations), across)
+        edges = self.stations.arc_length - 0.5 * self.stations.length
+        return bases, triangles, np.append(edges, self.equilibrium.constants.length)
+
+
+#: Every transfer of the table, and a user's class passed as ``method``.
+EVERY_TRANSFER = pytest.mark.parametrize(
+    "method", [*TRANSFERS, ScipySegments], ids=[*TRANSFERS, "user-class"]
+)
+
+
 # --------------------------------------------------------------------------- lambda = 0
 @pytest.mark.parametrize("axial", [1e9, 1e7, None], ids=["stiff", "elastic", "inextensible"])
 @pytest.mark.parametrize("method", ["ode", "magnus"])
@@ -104,7 +147,7 @@ def test_impedance_is_continuous_at_zero(curved_in_current):
 
 
 # --------------------------------------------------------------------------- taut string
-@pytest.mark.parametrize("method", ["segments", "magnus", "ode"])
+@EVERY_TRANSFER
 @pytest.mark.parametrize(
     "lam", [0.7j, 2.5j, -0.1 + 1.3j, 0.4 - 0.2j], ids=["w0.7", "w2.5", "damped", "growing"]
 )
@@ -168,7 +211,8 @@ def test_lateral_segment_is_delauriers_om_coth_om(lam, at):
         expected = -t_eff * (big_lambda + omega * coth)
     else:
         expected = t_eff * (big_lambda - omega * coth)
-    response = segment_response(lam, stations, cable.equilibrium, "lateral", at)
+    transfer = SegmentTransfer(equilibrium=cable.equilibrium, stations=stations)
+    response = transfer.end_response(lam, at=at, plane="lateral")
     assert abs(response.impedance[0, 0, 0] / expected - 1) < 1e-10
 
 
@@ -196,7 +240,8 @@ def test_in_plane_straight_segment_normal_motion(lam):
     # theta / eta at the top from the segment's solution; the force uses the top tension.
     top_tension = cable.equilibrium.result.top_tension
     expected = -top_tension * (big_lambda + omega / np.tanh(omega * c.length))
-    response = segment_response(lam, stations, cable.equilibrium, "in-plane", "top")
+    transfer = SegmentTransfer(equilibrium=cable.equilibrium, stations=stations)
+    response = transfer.end_response(lam, at="top", plane="in-plane")
     top_angle = cable.equilibrium.result.top_angle
     normal = np.array([-math.sin(top_angle), math.cos(top_angle)])
     for column in range(2):
@@ -240,8 +285,10 @@ def test_one_segment_split_into_identical_segments(plane, pieces):
     )
     lam = np.array([0.0, 0.8j, 3.0j, -0.2 + 1.1j])
     for at in ("top", "bottom"):
-        whole = segment_response(lam, one, cable.equilibrium, plane, at).impedance
-        cut = segment_response(lam, split, cable.equilibrium, plane, at).impedance
+        transfers = [
+            SegmentTransfer(equilibrium=cable.equilibrium, stations=s) for s in (one, split)
+        ]
+        whole, cut = (t.end_response(lam, at=at, plane=plane).impedance for t in transfers)
         assert _relative(cut, whole) < 1e-10
 
 
@@ -286,11 +333,12 @@ def test_symmetric_line_reversed(lam):
     assert _relative(mirror @ bottom @ mirror, top) < 1e-9
 
 
-def test_states_meet_both_end_conditions(curved_in_current):
+@EVERY_TRANSFER
+def test_states_meet_both_end_conditions(curved_in_current, method):
     """The state along the cable vanishes in displacement at the fixed end and equals the
-    imposed displacement at the moving end (to 1e-12 of it)."""
+    imposed displacement at the moving end (to 1e-12 of it), whatever the transfer."""
     lam = np.array([0.3j, 1.2j])
-    response = curved_in_current.end_response(lam, method="magnus", rtol=1e-10)
+    response = curved_in_current.end_response(lam, method=method, rtol=1e-10, segments=16)
     d = np.array([0.3, -1.0 + 0.2j])
     states = response.states(d)
     assert np.max(np.abs(states[:, 0, :2])) < 1e-12
@@ -301,11 +349,61 @@ def test_states_meet_both_end_conditions(curved_in_current):
 
 
 def test_grounded_line_is_refused():
+    """Part of the line on the seabed: the model does not apply. A NoAnswerError (known
+    only once the statics is solved, so a sweep records the point), not an InputError."""
     case = suspended(anchor=(-280.0, -80.0), fairlead=(0.0, -2.0)).replace(
         {"cable.length": 300.0, "seabed": {"friction": 0.0}}
     )
-    with pytest.raises(LinearisationError, match="rests on the seabed"):
+    with pytest.raises(LinearisationError, match="rests on the seabed") as raised:
         LinearCable.from_statics(cb.statics(case))
+    assert isinstance(raised.value, cb.NoAnswerError)
+    assert not isinstance(raised.value, cb.InputError)
+
+
+# --------------------------------------------------------------------------- the family
+@pytest.mark.parametrize("settings", [StabilitySettings, FrequencySettings])
+def test_case_file_methods_are_the_transfer_table(settings):
+    """The settings list the transfer names without importing linear/ (the models layer
+    does not): the literals and the table must be the same."""
+    assert set(get_args(settings.model_fields["method"].annotation)) == set(TRANSFERS)
+
+
+@pytest.mark.parametrize("plane", ["in-plane", "lateral"])
+@pytest.mark.parametrize("at", ["top", "bottom"])
+def test_users_transfer_agrees_with_the_segments(smooth_in_current, plane, at):
+    """The same 16 constant-coefficient segments by the user's class (Pade ``expm``,
+    Householder QR) and by ``segments`` (closed forms, eigen-decomposition, Gram-Schmidt):
+    the impedances agree to rounding, 1e-10, and so do the analytic normalisations
+    ``sum log |det R|`` that the stability's characteristic function adds (1e-10 of the
+    largest: they depend on the state's scaling, which is the same, but not on the
+    orthonormal bases, which the two QRs choose differently)."""
+    lam = np.array([0.0, 0.05j, 0.6j, -0.1 + 1.5j])
+    mine = smooth_in_current.transfer(ScipySegments, segments=16)
+    assert isinstance(mine, ScipySegments)
+    ours = smooth_in_current.transfer("segments", segments=16)
+    a, b = (t.end_response(lam, at=at, plane=plane) for t in (mine, ours))
+    assert _relative(a.impedance, b.impedance) < 1e-10
+    logs = [np.log(np.abs(np.linalg.det(r.triangles))).sum(axis=0) for r in (a, b)]
+    assert np.max(np.abs(logs[0] - logs[1])) < 1e-10 * np.max(np.abs(logs[1]))
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        ({"method": "rk4"}, "method 'rk4'"),
+        ({"method": dict}, "subclass of cablebody.linear.Transfer"),
+        ({"method": Transfer}, "concrete subclass"),
+        ({"method": "magnus", "drag_derivatives": "any"}, "drag_derivatives"),
+        ({"plane": "vertical"}, "plane must be"),
+        ({"at": "middle"}, "at must be"),
+    ],
+    ids=["unknown-name", "not-a-transfer", "abstract", "drag-derivatives", "plane", "end"],
+)
+def test_bad_arguments_are_input_errors(curved_in_current, options, message):
+    """A bad argument is an InputError (and so a ValueError) naming what was wrong."""
+    with pytest.raises(LinearInputError, match=message) as raised:
+        curved_in_current.end_response(0.5j, **options)
+    assert isinstance(raised.value, cb.InputError) and isinstance(raised.value, ValueError)
 
 
 # --------------------------------------------------------------------------- drag
@@ -394,7 +492,7 @@ def test_wall_tension_option_is_breslins_table_1(plane):
 
 
 # --------------------------------------------------------------------------- transfer kernels
-# The fast 2 x 2 exponential and the small thin QR of linear/transfer.py against scipy's
+# The fast 2 x 2 exponential and the small thin QR of linear/transfer/exponential.py against scipy's
 # Pade expm and numpy's Householder QR (independent implementations).
 _TWO_BY_TWO = {
     "random": np.array([[0.3 + 1.2j, -0.7 + 0.1j], [2.1 - 0.4j, -0.5 + 0.9j]]),
@@ -409,12 +507,12 @@ _TWO_BY_TWO = {
 def test_closed_form_2x2_exponential_is_expm(name):
     from scipy.linalg import expm
 
-    from cablebody.linear.transfer import _expm_pieces_2x2, _expm_pieces_general
+    from cablebody.linear.transfer.exponential import expm_pieces_2x2, expm_pieces_general
 
     matrix = _TWO_BY_TWO[name]
     stack = matrix[None, None]
-    out, pieces = _expm_pieces_2x2(stack)
-    _, expected_pieces = _expm_pieces_general(stack)
+    out, pieces = expm_pieces_2x2(stack)
+    _, expected_pieces = expm_pieces_general(stack)
     assert np.array_equal(pieces, expected_pieces)
     # scipy's Pade approximant itself is good to about 1e-13 here (spread-20: 1.2e-13)
     assert _relative(out[0, 0], expm(matrix / pieces[0])) < 1e-12
@@ -423,10 +521,10 @@ def test_closed_form_2x2_exponential_is_expm(name):
 
 def test_closed_form_2x2_exponential_of_a_string_segment():
     """``[[0, 1], [k^2, 0]]`` over ``h``: ``[[cosh kh, sinh kh / k], [k sinh kh, cosh kh]]``."""
-    from cablebody.linear.transfer import _expm_pieces_2x2
+    from cablebody.linear.transfer.exponential import expm_pieces_2x2
 
     k, h = 10.0, 1.0
-    out, pieces = _expm_pieces_2x2(np.array([[[[0.0, h], [k * k * h, 0.0]]]]))
+    out, pieces = expm_pieces_2x2(np.array([[[[0.0, h], [k * k * h, 0.0]]]]))
     x = k * h / pieces[0]  # 20 / 8 rounded up: 3 pieces
     exact = np.array([[np.cosh(x), np.sinh(x) / k], [k * np.sinh(x), np.cosh(x)]])
     assert pieces[0] == 3
@@ -435,12 +533,12 @@ def test_closed_form_2x2_exponential_of_a_string_segment():
 
 @pytest.mark.parametrize("k", [1, 2])
 def test_small_thin_qr(k):
-    from cablebody.linear.transfer import _qr
+    from cablebody.linear.transfer.exponential import thin_qr
 
     rng = np.random.default_rng(4)
     a = rng.normal(size=(7, 4, k)) + 1j * rng.normal(size=(7, 4, k))
     a[0, :, -1] = a[0, :, 0] * (1 + 1e-6)  # nearly dependent columns
-    q, r = _qr(a)
+    q, r = thin_qr(a)
     assert _relative(q @ r, a) < 1e-14
     eye = np.broadcast_to(np.eye(k), (7, k, k))
     assert np.max(np.abs(np.swapaxes(q.conj(), -1, -2) @ q - eye)) < 1e-12

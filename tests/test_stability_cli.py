@@ -55,10 +55,10 @@ def test_plot_and_out(tmp_path):
     assert result.exit_code == 0, result.output
     names = {p.name for p in (tmp_path / "plots").iterdir()}
     for family in ("longitudinal", "lateral"):
-        assert f"{family}_roots.png" in names
-        assert f"{family}_real_part_against_length.png" in names
+        assert f"{KITE.stem}_{family}_roots.png" in names  # prefixed with the case's name
+        assert f"{KITE.stem}_{family}_real_part_against_length.png" in names
     dataset = xr.open_dataset(out, engine="scipy")
-    assert dataset["lateral_real"].attrs["units"] == "1/s"
+    assert dataset["lateral_growth_rate"].attrs["units"] == "1/s"
     case = case_from_dict(json.loads(dataset.attrs["case"]))
     assert case.cable.length == pytest.approx(1.5 * 0.3048)
 

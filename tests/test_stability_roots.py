@@ -12,7 +12,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cablebody.stability.roots import ROOT_FINDERS, ArgumentPrinciple, Region, newton
+from cablebody.stability.roots import (
+    ROOT_FINDERS,
+    ArgumentPrinciple,
+    EigenSeeded,
+    Region,
+    newton,
+)
 
 REGION = Region((-4.0, 4.0), (-4.0, 4.0))
 
@@ -132,6 +138,33 @@ def test_newton_converges_quadratically_to_a_simple_root():
 
 def test_name_table():
     assert ROOT_FINDERS["argument"] is ArgumentPrinciple
+    assert all(name == cls.name for name, cls in ROOT_FINDERS.items())
+
+
+@pytest.mark.parametrize(
+    ("seeds", "fallback"),
+    [
+        (CASES["four simple"], False),  # every root seeded, within Newton's reach
+        (CASES["four simple"][:3], True),  # one short of the count: subdivision
+        (None, True),  # no seeds: subdivision
+    ],
+    ids=["seeded", "one-missing", "none"],
+)
+def test_eigen_seeded_finds_every_root(seeds, fallback):
+    """The seeded finder polishes its seeds and checks their number against the count;
+    short of it (or with no seeds) its fallback, an ArgumentPrinciple, searches the
+    region. Either way every root is found to 1e-10 of the region's size."""
+    roots = CASES["four simple"]
+    assert EigenSeeded.needs_seeds and not ArgumentPrinciple.needs_seeds
+    start = None if seeds is None else np.asarray(seeds) * (1 + 1e-3)
+    found = EigenSeeded().find(log_function(roots), REGION, seeds=start)
+    assert found.complete
+    assert any("subdivision" in m for m in found.messages) == (fallback and seeds is not None)
+    values = np.array([r.value for r in found.roots])
+    expected = _expected(roots)
+    assert len(values) == len(expected)
+    for r in expected:
+        assert np.min(np.abs(values - r)) < 1e-10 * REGION.size
 
 
 @pytest.mark.parametrize(

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import cablebody as cb
-from cablebody.linear import segment_response
+from cablebody.linear import SegmentTransfer
 from cablebody.stability import StabilityProblem, solve_family
 from cablebody.stability.characteristic import CharacteristicFunction
 from cablebody.stability.problem import refined
@@ -35,8 +35,10 @@ def _function(problem, family, stations):
     plane = "in-plane" if family == "longitudinal" else "lateral"
     equilibrium, at = problem.cable.equilibrium, problem.body.end
 
+    transfer = SegmentTransfer(equilibrium=equilibrium, stations=stations)
+
     def cable_end(lam):
-        return segment_response(lam, stations, equilibrium, plane=plane, at=at)
+        return transfer.end_response(lam, at=at, plane=plane)
 
     return CharacteristicFunction.build(
         problem.body.family(family), cable_end, reference=problem.reference_rate

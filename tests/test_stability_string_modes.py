@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from cablebody.case import case_from_dict
-from cablebody.linear import segment_response
+from cablebody.linear import SegmentTransfer
 from cablebody.stability import StabilityProblem
 from cablebody.stability.characteristic import CharacteristicFunction
 from cablebody.stability.roots import ArgumentPrinciple, Region
@@ -112,8 +112,10 @@ def test_in_plane_clamped_string_modes():
     straight = dataclasses.replace(problem.cable.segments(1), curvature=np.zeros(1))
     equilibrium = problem.cable.equilibrium
 
+    transfer = SegmentTransfer(equilibrium=equilibrium, stations=straight)
+
     def cable_end(lam):
-        return segment_response(lam, straight, equilibrium, plane="in-plane", at="top")
+        return transfer.end_response(lam, at="top", plane="in-plane")
 
     function = CharacteristicFunction.build(
         problem.body.family("longitudinal"), cable_end, reference=1j * expected[0].imag

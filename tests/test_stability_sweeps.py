@@ -51,7 +51,8 @@ def test_root_locus_over_length(case):
     steps = np.abs(np.diff(branches, axis=0))
     assert np.nanmax(steps) < 0.2 * np.nanmax(np.abs(branches))
     dataset = locus.to_dataset()
-    assert dataset["lateral_real"].shape[0] == 5
+    assert dataset["lateral_growth_rate"].shape[0] == 5
+    assert dataset["lateral_growth_rate"].dtype == complex
     assert dataset["lateral_margin"].attrs["units"] == "1/s"
     assert np.allclose(dataset["lateral_margin"].values, locus.margins("lateral"))
 
@@ -59,10 +60,14 @@ def test_root_locus_over_length(case):
 def test_stability_map_marks_failures_and_matches_single_solves(case):
     lengths, speeds = [0.4, 0.6], [3.0, 9.0, 12.0]  # 3 m/s cannot hold the kite up
     region = StabilityProblem.from_case(case).region
-    dataset = stability_map(
+    result = stability_map(
         case, ("cable.length", lengths), ("fluid.current", speeds), region=region, progress=False
     )
-    margin = dataset["margin_lateral"].values
+    dataset = result.dataset
+    assert dataset["margin_lateral"].dims == ("cable.length", "fluid.current")
+    assert dataset["cable.length"].attrs["units"] == "m"
+    assert dataset["fluid.current"].attrs["units"] == "m/s"
+    margin = result["margin_lateral"].values
     assert margin.shape == (2, 3)
     assert np.all(np.isnan(margin[:, 0]))
     assert all("nothing holds the cable up" in e for e in dataset["error"].values[:, 0])
@@ -74,10 +79,11 @@ def test_stability_map_marks_failures_and_matches_single_solves(case):
     )
     assert margin[1, 2] == pytest.approx(single.margin, rel=1e-12)
     assert bool(dataset["stable_lateral"].values[1, 2]) == single.stable
-    from cablebody.plotting.stability import plot_map
-
-    ax = plot_map(dataset, "lateral")
-    assert ax.get_xlabel() == "cable.length"
+    summary = result.summary()
+    assert summary["sizes"] == {"cable.length": 2, "fluid.current": 3}
+    assert (summary["points"], summary["failed"]) == (6, 2)
+    ax = result.plot()
+    assert ax.get_xlabel().startswith("cable.length")
 
 
 def test_stability_map_in_two_processes_gives_the_same_numbers(case):

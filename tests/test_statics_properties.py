@@ -69,6 +69,8 @@ def test_towed_property(length, diameter, wet_fraction, speed, current, law, bod
     _check(result, case, -1)
 
 
+# A sheared wind table from z = 0 up: a heavy line may sag below it (the wind is then held).
+@pytest.mark.filterwarnings("ignore::cablebody.statics.CurrentTableWarning")
 @PROPERTY
 @given(
     length=st.floats(5.0, 1000.0),
@@ -149,6 +151,8 @@ CASES = {
 }
 
 
+# The kite's wind table stops at 100 m, below the kite: the held wind is part of the case.
+@pytest.mark.filterwarnings("ignore::cablebody.statics.CurrentTableWarning")
 @pytest.mark.parametrize("name", CASES)
 def test_answer_is_independent_of_the_tolerance(name):
     """rtol 1e-7 against the default 1e-11: the end values agree to 1e-6 (ten times the

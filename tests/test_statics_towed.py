@@ -9,7 +9,7 @@ import pytest
 
 import cablebody as cb
 
-from conftest import load_scale, net_force_on_cable
+from conftest import EXAMPLES, load_scale, net_force_on_cable
 
 
 def towed_case(cable: dict, speed: float, drag: dict | None = None, **extra) -> cb.Case:
@@ -253,3 +253,22 @@ def test_segments_of_a_curved_cable_converge_to_its_integrals():
         a, b = segments.start[k], segments.start[k] + segments.length[k]
         assert segments.mean_tension[k] == pytest.approx(quad(tension, a, b)[0] / (b - a), rel=1e-9)
         assert segments.mean_angle[k] == pytest.approx(quad(angle, a, b)[0] / (b - a), rel=1e-9)
+
+
+@pytest.mark.parametrize("stream", [1e150, 1e300])
+def test_unresolvable_free_end_is_a_numerical_error_not_physics(stream):
+    """The reviewer's b33/b34 (speed or density 1e300): the critical angle rounds to 0, the
+    tension rate w' sin(phi_c) to 0, and this was reported as a slack cable ("the stream
+    pushes the cable down its length", with no tangential drag at all). Such inputs are now
+    refused at the edge (tests/test_case.py); the guard behind it says NumericalError."""
+    import dataclasses
+
+    from cablebody.errors import NumericalError
+    from cablebody.statics import shooting
+
+    case = cb.load_case(EXAMPLES / "hopland_HA_0.566.toml")
+    equations = dataclasses.replace(
+        shooting.cable_equations(case, frame_speed=0.566), stream=lambda z: -stream
+    )
+    with pytest.raises(NumericalError, match="below floating-point resolution"):
+        shooting._free_end_start(equations, 0.0, case.cable.length)

@@ -134,12 +134,15 @@ def test_transient_outputs_are_the_single_simulation():
 def test_stability_map_plot_marks_unstable_and_failed_points(kite):
     from cablebody.plotting.sweep import plot_sweep
 
-    dataset = sweep(kite, {"cable.length": [0.4, 0.6, 0.9], "fluid.current": [3.0, 9.0, 12.0]},
-                    "stability", ["damping_ratio_lateral", "stable_lateral"],
-                    executor="serial", progress=False)
-    ax = plot_sweep(dataset)
+    result = sweep(kite, {"cable.length": [0.4, 0.6, 0.9], "fluid.current": [3.0, 9.0, 12.0]},
+                   "stability", ["damping_ratio_lateral", "stable_lateral"],
+                   executor="serial", progress=False)
+    ax = plot_sweep(result.dataset)
     assert ax.get_xlabel() == "cable.length (m)" and ax.get_ylabel() == "fluid.current (m/s)"
     assert any(line.get_label() == "failed" for line in ax.get_lines())
+    # result.plot() is that plot.
+    again = result.plot()
+    assert (again.get_xlabel(), again.get_ylabel()) == (ax.get_xlabel(), ax.get_ylabel())
 
 
 def test_every_analysis_has_outputs_with_units():
@@ -157,8 +160,14 @@ def test_a_failing_point_is_nan_with_its_message_and_the_sweep_goes_on(kite, cap
     assert math.isnan(dataset["real_lateral"].values[0])
     assert "nothing holds the cable up" in dataset["error"].values[0]
     assert np.isfinite(dataset["real_lateral"].values[1]) and dataset["error"].values[1] == ""
-    assert dataset.attrs["failed_points"] == 1
+    assert dataset.dataset.attrs["failed_points"] == 1
     assert "1 of 2 points failed" in capsys.readouterr().err
+    summary = dataset.summary()
+    assert (summary["points"], summary["failed"]) == (2, 1)
+    assert summary["dims"] == ["fluid.current"] and summary["sizes"] == {"fluid.current": 2}
+    (message,) = summary["failures"]
+    assert message.startswith("NoEquilibriumError:") and summary["failures"][message] == 1
+    json.dumps(summary)  # JSON-able
 
 
 @pytest.mark.parametrize(
@@ -185,7 +194,7 @@ def test_bad_sweeps_fail_before_any_work(towed, tmp_path, parameters, analysis, 
 def test_serial_and_processes_are_bit_identical(towed):
     serial = sweep(towed, GRID, executor="serial", progress=False)
     processes = sweep(towed, GRID, executor="processes", workers=2, chunk=1, progress=False)
-    xr.testing.assert_identical(serial, processes)
+    xr.testing.assert_identical(serial.dataset, processes.dataset)
 
 
 def test_stability_map_runs_on_the_sweep_executors(kite):
@@ -194,7 +203,7 @@ def test_stability_map_runs_on_the_sweep_executors(kite):
     axes = (("cable.length", [0.4, 0.6]), ("fluid.current", [9.0, 12.0]))
     one = stability_map(kite, *axes, executor="serial", progress=False)
     two = stability_map(kite, *axes, workers=2, progress=False)
-    xr.testing.assert_identical(one, two)
+    xr.testing.assert_identical(one.dataset, two.dataset)
 
 
 # --- checkpoints and resume --------------------------------------------------------------

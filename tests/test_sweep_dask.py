@@ -40,8 +40,8 @@ def test_dask_statics_sweep_is_bit_identical_to_serial_and_processes(cluster, to
     processes = sweep(towed, grid, executor="processes", workers=2, progress=False)
     dask = sweep(towed, grid, executor="dask", address=cluster.scheduler_address, chunk=1,
                  progress=False)
-    xr.testing.assert_identical(serial, processes)
-    xr.testing.assert_identical(serial, dask)
+    xr.testing.assert_identical(serial.dataset, processes.dataset)
+    xr.testing.assert_identical(serial.dataset, dask.dataset)
 
 
 def test_dask_stability_sweep_with_a_failing_point_is_identical(cluster):
@@ -51,7 +51,7 @@ def test_dask_stability_sweep_with_a_failing_point_is_identical(cluster):
     serial = sweep(kite, grid, "stability", outputs, executor="serial", progress=False)
     dask = sweep(kite, grid, "stability", outputs, address=cluster.scheduler_address,
                  progress=False)
-    xr.testing.assert_identical(serial, dask)
+    xr.testing.assert_identical(serial.dataset, dask.dataset)
     assert np.isnan(dask["real_lateral"].values[:, 0]).all()
     assert all(dask["error"].values[:, 0])
 

@@ -140,12 +140,14 @@ def test_dataset_has_the_histories_with_units(run, tmp_path):
 def test_plots_return_axes(run):
     import matplotlib.pyplot as plt
 
-    for method in (run.plot_top_tension, run.plot_angles, run.plot_snapshots):
-        ax = method()
+    for kind in ("top_tension", "angles", "snapshots"):
+        ax = run.plot(kind=kind)
         assert ax.lines
         plt.close(ax.figure)
-    figure = run.plot(times=[0, 200, 400])
-    assert len(figure.axes) >= 3
+    axes = run.plot(times=[0, 200, 400])  # the overview: three panels
+    assert len(axes) == 3
+    np.testing.assert_array_equal(axes[0].get_lines()[0].get_ydata(), run.top_tension)
+    plt.close(axes[0].figure)
 
 
 # ----------------------------------------------------------------------------- Python API
@@ -189,8 +191,9 @@ def test_cli_json_plots_and_dataset(tmp_path):
     python = transient(cb.load_case(HA_LINEAR), elements=6, end_time=300).summary()
     assert data["final_top_tension"] == pytest.approx(python["final_top_tension"], rel=1e-12)
     assert 0 < data["final_top_angle"] < math.pi / 2
-    for name in ("top_tension.png", "angles.png", "snapshots.png", "overview.png"):
-        assert (tmp_path / "plots" / name).read_bytes()[:8] == PNG_SIGNATURE
+    for name in ("top_tension", "angles", "snapshots", "overview"):  # prefixed with the case
+        path = tmp_path / "plots" / f"{HA_LINEAR.stem}_{name}.png"
+        assert path.read_bytes()[:8] == PNG_SIGNATURE
     with xr.open_dataset(tmp_path / "run.nc", engine=NETCDF_ENGINE) as back:
         assert back.sizes["element"] == 6
 

@@ -49,6 +49,8 @@ _LAZY: dict[str, str] = {
     "CriticalPoint": "cablebody.stability.critical",
     "FrequencyResult": "cablebody.frequency.result",
     "RootLocus": "cablebody.stability.locus",
+    "StabilityMap": "cablebody.stability.locus",
+    "SweepResult": "cablebody.sweep.result",
     "StabilityResult": "cablebody.stability.result",
     "StaticsResult": "cablebody.statics.result",
     "TransientResult": "cablebody.transient.result",
@@ -94,9 +96,11 @@ __all__ = [
     "RootLocus",
     "SlackCableError",
     "StabilityError",
+    "StabilityMap",
     "StabilityResult",
     "StaticsError",
     "StaticsResult",
+    "SweepResult",
     "TransientError",
     "TransientResult",
     "UnitError",
@@ -157,9 +161,10 @@ if TYPE_CHECKING:  # what static checkers and IDEs see: the same names, eagerly
     )
     from .frequency.result import FrequencyResult
     from .stability.critical import CriticalPoint, critical_length, critical_speed
-    from .stability.locus import RootLocus, root_locus, stability_map
+    from .stability.locus import RootLocus, StabilityMap, root_locus, stability_map
     from .stability.result import StabilityResult
     from .statics.result import StaticsResult
+    from .sweep.result import SweepResult
     from .transient.result import TransientResult
     from .units import UnitError
     from .verbs import EquilibriumMismatchError, UnknownOptionError

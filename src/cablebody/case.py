@@ -13,6 +13,7 @@ import copy
 import difflib
 import enum
 import math
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -201,7 +202,7 @@ class Case(BaseModel):
         try:
             self.cable.check_weight_in_water(self.fluid.gravity)
         except ValueError as error:
-            raise ValueError(f"cable.{error}") from None
+            raise ValueError(f"cable: {error}") from None
         return self
 
     def _stream_moves(self) -> bool:
@@ -214,6 +215,12 @@ class Case(BaseModel):
         if self.tether is not None:
             return Configuration.TETHERED
         return Configuration.TWO_POINT
+
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from .io.html import to_html
+
+        return to_html(self)
 
     def replace(self, changes: dict[str, Any]) -> Case:
         """A new case with fields changed by dotted path, e.g. ``{"tow.speed": "1.2 m/s"}``.
@@ -283,7 +290,13 @@ def format_validation_error(error: ValidationError, source: str | None = None) -
             message = f"{message} (got {value!r})"
     more = f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
     prefix = f"{source}: " if source else ""
+    if field == "case" and _NAMES_ITS_FIELD.match(message):
+        return f"{prefix}{message}{more if len(problems) > 1 else ''}"
     return f"{prefix}{field}: {message}{more if len(problems) > 1 else ''}"
+
+
+#: A whole-case check whose message starts with the field it is about ("cable.drag: ...").
+_NAMES_ITS_FIELD = re.compile(r"^[a-z_]+(\.[a-z_]+)*: ")
 
 
 def _model_at(loc) -> type[BaseModel] | None:
@@ -304,7 +317,10 @@ def _model_at(loc) -> type[BaseModel] | None:
 
 
 def load_case(path: str | Path) -> Case:
-    """Read a TOML case file.
+    """Read a TOML case file, or an example case by its name (``"hopland_HA_0.566"``).
+
+    A ``path`` that is no file but a bare name of one of the example cases
+    (``cablebody examples --list``) reads that example.
 
     Raises
     ------
@@ -312,6 +328,10 @@ def load_case(path: str | Path) -> Case:
         With one line naming the file, the field and what was expected.
     """
     path = Path(path)
+    if not path.exists():
+        from .io.embedded import example_case_path
+
+        path = example_case_path(path) or path
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as error:

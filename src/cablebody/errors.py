@@ -16,6 +16,11 @@ them apart without knowing which analysis raised them:
     A solver failed (no convergence within its budget, a non-finite value): not a
     statement about the physics. The CLI exits 1; a sweep records the point.
 
+The line between the first two: a ``NotApplicableError`` is known from the case's
+structure before anything is solved (a towed case for the force operators of an anchored
+line, no ``[body]`` for a stability analysis); what is found only while solving (a line
+that touches down, which the linearised cable does not model) is a ``NoAnswerError``.
+
 Each analysis has its own class under ``NoAnswerError`` (``StaticsError``,
 ``StabilityError``, ``LinearisationError``, ``TransientError``), and there is one
 :class:`SlackCableError`, for the statics and the transient alike.

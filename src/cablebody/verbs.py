@@ -10,8 +10,9 @@ same way and tests it; so do we, in ``tests/test_api.py``)::
 ``equilibrium``
     The :class:`~cablebody.statics.StaticsResult` of ``case``, when the caller has
     already solved it (the analyses downstream of the statics: stability, frequency,
-    transient). It must be the statics of the same physical case: a statics of another
-    case is refused (:class:`EquilibriumMismatchError`), never used silently.
+    transient). It must be the statics of the same physical case (its settings may
+    differ): a statics of another case is refused (:class:`EquilibriumMismatchError`),
+    never used silently.
 ``**overrides``
     Fields of the analysis's own settings section (``[statics]``, ``[stability]``,
     ``[frequency]``, ``[simulation]``), units allowed: ``cb.transient(case, elements=40,
@@ -127,17 +128,17 @@ def apply_overrides(case: Case, analysis: str, overrides: Mapping[str, Any]) -> 
 
 
 def physical_part(case: Case) -> dict:
-    """The case without its analyses' settings sections (what an equilibrium depends on,
-    except ``[statics]``, which :func:`check_equilibrium` compares on its own)."""
+    """The case without its analyses' settings sections: the physical system."""
     return case.model_dump(exclude=set(_SETTINGS_SECTIONS))
 
 
 def check_equilibrium(case: Case, equilibrium: StaticsResult | None) -> StaticsResult | None:
     """Refuse an ``equilibrium=`` that is not the statics of ``case``.
 
-    The physical system and the ``[statics]`` settings must be equal; the other analyses'
-    settings may differ (a stability analysis of a solved case may change its
-    ``[stability]`` section).
+    The physical system must be equal; the settings sections may differ (an
+    equilibrium solved with ``cb.statics(case, rtol=1e-8)`` or with more output points is
+    the statics of the same case, solved as its caller chose; a stability analysis of a
+    solved case may change its ``[stability]`` section).
 
     Raises
     ------
@@ -157,7 +158,6 @@ def check_equilibrium(case: Case, equilibrium: StaticsResult | None) -> StaticsR
     if theirs is case:
         return equilibrium
     mine, other = physical_part(case), physical_part(theirs)
-    mine["statics"], other["statics"] = case.statics.model_dump(), theirs.statics.model_dump()
     if mine != other:
         path = _first_difference(mine, other) or "the case"
         raise EquilibriumMismatchError(

@@ -2,24 +2,34 @@
 
 The report is built from *sections*, one per analysis. A section is a function
 ``section(directory, names) -> SectionResult`` that runs its cases (the embedded cases of
-``names``), writes its figures into ``directory`` and returns its part of ``summary.json``
-and ``summary.md``. Adding an analysis to the demo is one such function, listed in
-:data:`SECTIONS`. A case that fails is reported (marked entry, one line on stderr), not a
-crashed demo; the command then exits with code 1 after writing the report.
+``names``), writes its figures into ``directory`` (:func:`~cablebody.commands.figures.save_figures`,
+``<case>_<figure>.png``) and returns its part of ``summary.json`` and ``summary.md``.
+Adding an analysis to the demo is one such function, listed in :data:`SECTIONS`. Each case
+a section runs prints one progress line on stderr (:func:`case_progress`). A case that
+fails is reported (marked entry, one line on stderr), not a crashed demo; the command then
+exits with code 1 after writing the report.
+
+:func:`collect_report` is the one place where the sections' summaries, markdown and figures
+are put together; every output of the report (``summary.json``, ``summary.md``,
+``index.html``) is written from what it returns. Published numbers come from the package's
+reference files (:mod:`cablebody.commands.reference`), SI, the source's own units beside.
 """
 
 from __future__ import annotations
 
 import json
 import math
-from collections.abc import Callable, Sequence
+import re
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any
 
 import typer
 
-from ..case import CaseError
+from ..errors import CablebodyError
 from ..io.embedded import embedded_case, embedded_case_names
 from .common import EXIT_ANALYSIS_FAILED, EXIT_BAD_INPUT, fail, writing
 from .frequency_demo import frequency_section
@@ -28,8 +38,10 @@ from .transient_demo import transient_section
 
 __all__ = [
     "SECTIONS",
-    "VAZ_PATEL_TABLE2",
+    "Report",
     "SectionResult",
+    "case_progress",
+    "collect_report",
     "command",
     "run_demo",
     "statics_section",
@@ -63,14 +75,36 @@ class SectionResult:
 
 Section = Callable[[Path, Sequence[str]], SectionResult]
 
-#: Vaz & Patel (1995) Table 2 (shared/reference/vaz_patel_1995.toml): stationary cable angle
-#: from the horizontal (rad) and top tension (N) of Hopland's cables, by embedded case.
-VAZ_PATEL_TABLE2: dict[str, tuple[float, float]] = {
-    "hopland_LA_0.463": (1.105, 3406.0),
-    "hopland_LA_1.286": (0.470, 1727.0),
-    "hopland_HA_0.566": (1.140, 4841.0),
-    "hopland_HA_1.235": (0.620, 3096.0),
-}
+
+@contextmanager
+def case_progress(index: int, total: int, name: str, analysis: str) -> Iterator[dict]:
+    """One progress line on stderr for one case of a section.
+
+    For example ``[3/12] towed_body: statics ... done (0.4 s)``.
+
+    Yields a dict; set ``["status"] = "failed"`` in it when the case fails (it is still
+    reported, the demo goes on).
+    """
+    typer.echo(f"[{index}/{total}] {name}: {analysis} ... ", err=True, nl=False)
+    start = time.perf_counter()
+    outcome = {"status": "done"}
+    try:
+        yield outcome
+    except BaseException:
+        typer.echo(f"error ({time.perf_counter() - start:.1f} s)", err=True)
+        raise
+    typer.echo(f"{outcome['status']} ({time.perf_counter() - start:.1f} s)", err=True)
+
+
+def _vaz_patel(name: str) -> tuple[float, float] | None:
+    """Vaz & Patel's Table 2 ``(angle rad, top tension N)`` of a ``hopland_<cable>_<speed>``
+    case, from the reference file; None for any other case."""
+    from .reference import vaz_patel_table2
+
+    match = re.fullmatch(r"hopland_(LA|HA)_(\d+\.\d+)", name)
+    if match is None:
+        return None
+    return vaz_patel_table2().get((match[1], float(match[2])))
 
 
 def _relative(ours: float, published: float) -> str:
@@ -79,8 +113,8 @@ def _relative(ours: float, published: float) -> str:
 
 def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
     """Statics of each case: a figure per case, the end values, Vaz & Patel beside ours."""
-    from ..plotting.statics import statics_figure
-    from ..statics import StaticsError, statics
+    from ..statics import statics
+    from .figures import save_figures, statics_figures
 
     summaries: dict[str, Any] = {}
     figures: list[Path] = []
@@ -91,21 +125,20 @@ def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
         "Vaz & Patel top tension (N)", "difference",
     ]  # fmt: skip
     rows = [header, ["---", "---", *["---:"] * (len(header) - 2)]]
-    for name in names:
-        try:
-            result = statics(embedded_case(name))
-        except (StaticsError, CaseError) as error:
-            message = " ".join(str(error).split())
-            summaries[name] = {"error": message}
-            failures.append(f"{name}: statics failed: {message}")
-            rows.append([name, f"failed: {message}", *[""] * (len(header) - 2)])
-            continue
-        summaries[name] = result.summary()
-        path = directory / f"{name}_statics.png"
-        with writing(path):
-            statics_figure(result, title=name).savefig(path, dpi=100)
-        figures.append(path)
-        published = VAZ_PATEL_TABLE2.get(name)
+    for index, name in enumerate(names, 1):
+        with case_progress(index, len(names), name, "statics") as progress:
+            try:
+                result = statics(embedded_case(name))
+            except CablebodyError as error:  # reported in the table; the demo goes on
+                progress["status"] = "failed"
+                message = " ".join(str(error).split())
+                summaries[name] = {"error": message}
+                failures.append(f"{name}: statics failed: {message}")
+                rows.append([name, f"failed: {message}", *[""] * (len(header) - 2)])
+                continue
+            summaries[name] = result.summary()
+            figures += save_figures(statics_figures(result, name), directory, name)
+        published = _vaz_patel(name)
         if published is None:
             comparison = ["", "", "", ""]
         else:
@@ -153,6 +186,49 @@ SECTIONS: list[Section] = [
 ]
 
 
+@dataclass(frozen=True)
+class Report:
+    """The whole demo report, as :func:`collect_report` puts it together.
+
+    Attributes
+    ----------
+    summary : dict
+        ``summary.json``: version, cases, and one key per section.
+    markdown : str
+        ``summary.md``.
+    sections : tuple of SectionResult
+        Each section's own markdown and figures, in report order (for other renderings of
+        the same report, e.g. ``index.html``).
+    """
+
+    summary: dict[str, Any]
+    markdown: str
+    sections: tuple[SectionResult, ...]
+
+    @property
+    def figures(self) -> tuple[Path, ...]:
+        """Every figure file, in report order."""
+        return tuple(path for section in self.sections for path in section.figures)
+
+
+def collect_report(results: Sequence[SectionResult], names: Sequence[str]) -> Report:
+    """The one place the sections' parts are put together (summary, markdown, figures)."""
+    from ..io.datasets import cablebody_version
+
+    summary = {"cablebody_version": cablebody_version(), "cases": list(names)}
+    summary.update({result.key: result.summary for result in results})
+    markdown = "\n\n".join(
+        [
+            "# cablebody demo\n\n"
+            f"cablebody {cablebody_version()}, embedded cases: {', '.join(names)}. "
+            "SI units throughout (published values in other units are converted, their "
+            "own units beside them); the numbers are also in summary.json.",
+            *(result.markdown for result in results),
+        ]
+    )
+    return Report(summary, markdown, tuple(results))
+
+
 def run_demo(directory: Path, names: Sequence[str] | None = None) -> list[SectionResult]:
     """Run every section on the embedded cases and write ``summary.json`` and ``summary.md``.
 
@@ -167,25 +243,19 @@ def run_demo(directory: Path, names: Sequence[str] | None = None) -> list[Sectio
     -------
     list of SectionResult
     """
-    from ..io.datasets import cablebody_version
-
     names = list(embedded_case_names() if names is None else names)
     directory.mkdir(parents=True, exist_ok=True)
     results = [section(directory, names) for section in SECTIONS]
-    summary = {"cablebody_version": cablebody_version(), "cases": names}
-    summary.update({result.key: result.summary for result in results})
-    markdown = "\n\n".join(
-        [
-            "# cablebody demo\n\n"
-            f"cablebody {cablebody_version()}, embedded cases: {', '.join(names)}. "
-            "SI units; the numbers are also in summary.json.",
-            *(result.markdown for result in results),
-        ]
-    )
+    report = collect_report(results, names)
+    markdown = report.markdown
     with writing(directory / "summary.json") as path:
-        path.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+        path.write_text(json.dumps(report.summary, indent=2) + "\n", encoding="utf-8")
     with writing(directory / "summary.md") as path:
         path.write_text(markdown + "\n", encoding="utf-8")
+    with writing(directory / "index.html") as path:  # the same, figures embedded
+        from ..report.html import write_report
+
+        write_report(path, markdown)
     return results
 
 

@@ -1,32 +1,37 @@
-"""``cablebody frequency CASE.toml``: Breslin's force operators (and a buoy's RAOs)."""
+"""``cablebody frequency CASE``: Breslin's force operators (and a buoy's RAOs)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
 from .common import (
-    EXIT_ANALYSIS_FAILED,
+    EXIT_BAD_INPUT,
+    FLAG,
     CaseFileArgument,
     NetcdfOption,
+    PlotTarget,
+    check_output_file,
+    check_plot_target,
+    emit,
     fail,
     load_case_or_fail,
+    new_figure,
     one_line_errors,
-    print_json,
-    writing,
 )
 
 if TYPE_CHECKING:
     from ..frequency.result import FrequencyResult
 
-__all__ = ["command", "format_summary"]
+__all__ = ["command", "format_summary", "write_plots"]
 
 
 def format_summary(result: FrequencyResult, source: str | Path) -> str:
     """The readable summary printed by ``cablebody frequency`` (no newline at the end)."""
+    import numpy as np
+
     omega = result.omega
     operators = result.velocity_operators
     static = -result.cable.static_impedance
@@ -57,12 +62,28 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
     return "\n".join(lines)
 
 
+def write_plots(result: FrequencyResult, plot: PlotTarget) -> list[Path]:
+    """The force operators, the normalised spring rates (Breslin Fig. 2) and, with a buoy,
+    the RAOs, one file each (``<case>_<kind>.png``); returns the paths."""
+    from ..plotting.frequency import frequency_plot_kinds
+
+    written = []
+    for kind in frequency_plot_kinds(result):
+        figure = new_figure((7, 6))
+        result.plot(ax=figure, kind=kind, title=plot.stem)
+        path = plot.file(kind)
+        figure.savefig(path, dpi=110)
+        written.append(path)
+    return written
+
+
 def command(
     case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
         typer.Option(
             "--json",
+            metavar=FLAG,
             help="Print {'frequencies': [...]}: omega (rad/s) and dX_dxdot, dX_dzdot, "
             "dZ_dxdot, dZ_dzdot as {real, imag} in N s/m (force on the top support by the "
             "cable per unit top velocity), and the RAOs with a [buoy].",
@@ -73,39 +94,35 @@ def command(
         typer.Option(
             "--plot",
             metavar="DIR",
-            help="Draw the force operators, the normalised spring rates (Breslin Fig. 2) "
-            "and the RAOs into DIR.",
+            help="Draw into the folder DIR (created if missing; its parent must exist), as "
+            "CASE_force_operators.png, CASE_spring_rates.png (Breslin Fig. 2) and, with a "
+            "[buoy], CASE_raos.png.",
         ),
     ] = None,
     out: NetcdfOption = None,
 ) -> None:
-    """Frequency response of the cable in CASE.toml (its [frequency] section): Breslin's
+    """Frequency response of the cable in CASE (its [frequency] section): Breslin's
     force operators and, with a [buoy], the buoy's RAOs and natural frequencies."""
-    from ..frequency import frequency
-    from ..linear.errors import LinearisationError
-
+    target = check_plot_target(plot, case_file, figures=None)
+    check_output_file(out)
     case = load_case_or_fail(case_file)
-    with one_line_errors(case_file, analysis="frequency response"):
-        try:
-            result = frequency(case)
-        except LinearisationError as error:
-            fail(f"{case_file}: frequency response failed: {error}", EXIT_ANALYSIS_FAILED)
-    if plot is not None:
-        from ..plotting.frequency import frequency_figures
+    if case.frequency is None:
+        fail(
+            f"{case_file}: frequency: the case has no [frequency] section; add one with "
+            'the frequencies, e.g. range = ["0.01 rad/s", "10 rad/s"] and count = 100, or '
+            'values = ["0.5 rad/s", "1 rad/s"]',
+            EXIT_BAD_INPUT,
+        )
+    from ..frequency import frequency
 
-        with writing(plot):
-            frequency_figures(result, directory=plot)
-    if out is not None:
-        from ..io.datasets import write_netcdf
-
-        dataset = result.to_dataset()
-        dataset.attrs["case_file"] = str(case_file)
-        with writing(out):
-            write_netcdf(dataset, out)
-    if json_output:
-        print_json(result.summary())
-    else:
-        typer.echo(format_summary(result, case_file))
-        for label, path in (("figures", plot), ("dataset", out)):
-            if path is not None:
-                typer.echo(f"  {label} written to {path}")
+    with one_line_errors(case_file, "frequency response"):
+        result = frequency(case)
+        emit(
+            result,
+            case_file,
+            text=lambda: format_summary(result, case_file),
+            json_output=json_output,
+            plot=target,
+            draw=lambda where: write_plots(result, where),
+            out=out,
+        )

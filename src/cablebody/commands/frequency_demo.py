@@ -11,49 +11,39 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from ..case import CaseError
+from ..errors import CablebodyError
 from ..io.embedded import embedded_case
-from .common import writing
 
 __all__ = ["frequency_section"]
-
-#: Breslin (1974) eqs 67-71: where his nylon line's spring rates change sign, rad/s.
-BRESLIN_NYLON = {"heave": 0.84, "surge": 0.16}
 
 
 def frequency_section(directory: Path, names: Sequence[str]):
     """Force operators of each embedded case with a [frequency] section."""
-    import matplotlib.pyplot as plt
-
     from ..frequency import TautVerticalCable, frequency
-    from ..linear.errors import LinearisationError
-    from ..plotting.frequency import frequency_figures
-    from ..statics import StaticsError
-    from .demo import SectionResult
+    from .demo import SectionResult, case_progress
+    from .figures import frequency_figures, save_figures
+    from .reference import breslin_nylon
+
+    published = breslin_nylon()  # Breslin (1974) eqs 67-71: sign changes, rad/s
 
     summaries: dict[str, Any] = {}
     figures: list[Path] = []
     failures: list[str] = []
     lines = ["## Frequency response (Breslin)", ""]
-    for name in names:
-        case = embedded_case(name)
-        if case.frequency is None:
-            continue
-        try:
-            result = frequency(case)
-        except (StaticsError, CaseError, LinearisationError) as error:
-            message = " ".join(str(error).split())
-            summaries[name] = {"error": message}
-            failures.append(f"{name}: frequency response failed: {message}")
-            lines.append(f"* {name}: failed: {message}")
-            continue
-        with writing(directory):
-            drawn = frequency_figures(result)
-            for key, figure in drawn.items():
-                path = directory / f"{name}_{key}.png"
-                figure.savefig(path, dpi=100)
-                plt.close(figure)
-                figures.append(path)
+    selected = [(name, embedded_case(name)) for name in names]
+    selected = [(name, case) for name, case in selected if case.frequency is not None]
+    for index, (name, case) in enumerate(selected, 1):
+        with case_progress(index, len(selected), name, "frequency") as progress:
+            try:
+                result = frequency(case)
+            except CablebodyError as error:  # reported in the section; the demo goes on
+                progress["status"] = "failed"
+                message = " ".join(str(error).split())
+                summaries[name] = {"error": message}
+                failures.append(f"{name}: frequency response failed: {message}")
+                lines.append(f"* {name}: failed: {message}")
+                continue
+            figures += save_figures(frequency_figures(result, name), directory, name)
         static = -result.cable.static_impedance
         entry: dict[str, Any] = {
             "frequencies": int(result.omega.size),
@@ -77,8 +67,8 @@ def frequency_section(directory: Path, names: Sequence[str]):
             entry["surge_sign_change"] = float(surge)
             text += (
                 f"; heave rate changes sign at {heave:.3f} rad/s (Breslin "
-                f"{BRESLIN_NYLON['heave']}), surge at {surge:.3f} rad/s (Breslin "
-                f"{BRESLIN_NYLON['surge']}, who drops the strain in c: "
+                f"{published['heave']}), surge at {surge:.3f} rad/s (Breslin "
+                f"{published['surge']}, who drops the strain in c: "
                 f"{TautVerticalCable.from_case(case, strain=False).sign_changes('surge')[0]:.3f})"
             )
         summaries[name] = entry

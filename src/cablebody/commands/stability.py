@@ -1,47 +1,38 @@
-"""``cablebody stability CASE.toml``: the stability roots of both families, printed,
-plotted or saved; the critical cable length on request."""
+"""``cablebody stability CASE``: the stability roots of both families, printed, plotted or
+saved; the critical cable length on request."""
 
 from __future__ import annotations
 
 import math
-from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
 from .common import (
-    EXIT_ANALYSIS_FAILED,
-    EXIT_BAD_INPUT,
+    FLAG,
     CaseFileArgument,
     NetcdfOption,
-    fail,
+    PlotTarget,
+    check_output_file,
+    check_plot_target,
+    emit,
     load_case_or_fail,
+    new_figure,
     one_line_errors,
-    print_json,
-    writing,
 )
 
 if TYPE_CHECKING:
     from ..stability.critical import CriticalPoint
     from ..stability.result import FamilyRoots, StabilityResult
 
-__all__ = ["command", "format_roots", "write_plots"]
+__all__ = ["FIGURES", "command", "format_roots", "write_plots"]
 
 FAMILIES = ("longitudinal", "lateral")
 
-
-@contextmanager
-def _stability_errors(source):
-    from ..stability.errors import StabilityError, StabilityInputError
-
-    try:
-        yield
-    except StabilityInputError as error:
-        fail(f"{source}: {error}", EXIT_BAD_INPUT)
-    except StabilityError as error:
-        fail(f"{source}: stability failed: {error}", EXIT_ANALYSIS_FAILED)
+#: The figures ``--plot DIR`` writes, each as ``<case>_<family>_<figure>.png`` (the mode
+#: shape only when the least-damped root has one).
+FIGURES = ("roots", "mode", "real_part_against_length", "locus_over_length")
 
 
 def _format_family(roots: FamilyRoots) -> list[str]:
@@ -103,47 +94,46 @@ def format_roots(result: StabilityResult, source, critical: dict | None = None) 
     return "\n".join(lines)
 
 
-def write_plots(result: StabilityResult, directory: Path, critical: dict | None = None) -> list:
-    """Zero-curve root plots, Fig. 13 (real part against cable length), loci and modes."""
-    import matplotlib.pyplot as plt
+def write_plots(result: StabilityResult, plot: PlotTarget,
+                critical: dict | None = None) -> list[Path]:
+    """Zero-curve root plots, Fig. 13 (real part against cable length), loci and modes, one
+    file each (:data:`FIGURES`); returns the paths."""
+    import numpy as np
 
     from ..plotting.stability import plot_locus, plot_mode, plot_real_part, plot_zero_curves
     from ..stability.locus import root_locus
-    from ..stability.problem import StabilityProblem
 
-    directory.mkdir(parents=True, exist_ok=True)
     written = []
-    problem = StabilityProblem.from_case(result.case, result.equilibrium)
 
     def save(figure, name):
-        path = directory / name
-        with writing(path):
-            figure.savefig(path, dpi=110, bbox_inches="tight")
-        plt.close(figure)
+        path = plot.file(name)
+        figure.savefig(path, dpi=110)
         written.append(path)
 
     for name in FAMILIES:
         roots = result.family(name)
-        figure, ax = plt.subplots(figsize=(6, 5))
-        plot_zero_curves(problem.model(name), roots.region, roots.roots, ax=ax,
+        figure = new_figure((6, 5))
+        plot_zero_curves(result.characteristic(name), roots.region, roots.roots,
+                         ax=figure.add_subplot(),
                          title=f"{name}: Re F = 0 and Im F = 0 (CR-2021 Figs 18-19)")  # fmt: skip
-        save(figure, f"{name}_roots.png")
+        save(figure, f"{name}_roots")
         if roots.roots and roots[0].mode is not None:
-            figure, axes = plt.subplots(1, 2, figsize=(10, 4))
-            plot_mode(roots[0], axes=axes)
-            save(figure, f"{name}_mode.png")
+            figure = new_figure((10, 4))
+            plot_mode(roots[0], ax=figure.subplots(1, 2))
+            save(figure, f"{name}_mode")
     settings = result.case.stability
     length = result.case.cable.length
     bounds = settings.length_range or (0.1 * length, 5.0 * length)
     lengths = [float(v) for v in np.geomspace(*bounds, 25)]
     locus = root_locus(result.case, "cable.length", lengths, region=result.lateral.region)
     for name in FAMILIES:
-        figure, axes = plt.subplots(2, 1, sharex=True, figsize=(6, 6))
-        plot_real_part(locus, name, None if critical is None else critical[name], axes=axes)
-        save(figure, f"{name}_real_part_against_length.png")
-        figure, ax = plt.subplots(figsize=(6, 5))
-        plot_locus(locus, name, ax=ax)
-        save(figure, f"{name}_locus_over_length.png")
+        figure = new_figure((6, 6))
+        plot_real_part(locus, name, None if critical is None else critical[name],
+                       ax=figure.subplots(2, 1, sharex=True))
+        save(figure, f"{name}_real_part_against_length")
+        figure = new_figure((6, 5))
+        plot_locus(locus, name, ax=figure.add_subplot())
+        save(figure, f"{name}_locus_over_length")
     return written
 
 
@@ -151,12 +141,14 @@ def command(
     case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
-        typer.Option("--json", help="Print the roots as JSON (1/s, Hz) instead of the table."),
+        typer.Option("--json", metavar=FLAG,
+                     help="Print the roots as JSON (1/s, Hz) instead of the table."),
     ] = False,
     critical_length: Annotated[
         bool,
         typer.Option(
             "--critical-length",
+            metavar=FLAG,
             help="Also find each family's critical cable length (m) and its frequency.",
         ),
     ] = False,
@@ -165,45 +157,42 @@ def command(
         typer.Option(
             "--plot",
             metavar="DIR",
-            help="Draw the roots (zero curves), loci and the real part against cable "
-            "length (critical length marked), and mode shapes into DIR.",
+            help="Draw into the folder DIR (created if missing; its parent must exist), as "
+            "CASE_FAMILY_FIGURE.png: the roots (zero curves), the loci and the real part "
+            "against cable length (critical length marked) and the mode shapes.",
         ),
     ] = None,
     out: NetcdfOption = None,
 ) -> None:
-    """Stability roots of the towed or tethered body in CASE.toml (DeLaurier's theory).
+    """Stability roots of the towed or tethered body in CASE (DeLaurier's theory).
 
     Prints, for the longitudinal and the lateral family, every root lambda (perturbations
     ~ exp(lambda t)) found in the region of the complex plane, with frequency, damping
-    ratio, DeLaurier's lambda b/(2U) and the time to double or halve; the case needs a
+    ratio, DeLaurier's lambda b/(2U) and the time to double or halve; the case needs
     rigid-body data in [body] (inertia, attachment, axis_angle) and [body.derivatives].
     """
+    target = check_plot_target(plot, case_file, figures=None)
+    check_output_file(out)
+    case = load_case_or_fail(case_file)
     from ..stability import stability
     from ..stability.critical import critical_length as find_critical_length
 
-    case = load_case_or_fail(case_file)
     critical: dict[str, CriticalPoint] | None = None
-    with one_line_errors(case_file, "statics"), _stability_errors(case_file):
+    with one_line_errors(case_file, "stability"):
         result = stability(case)
         if critical_length:
             critical = {name: find_critical_length(case, family=name) for name in FAMILIES}
-        if plot is not None:
-            write_plots(result, plot, critical)
-    if out is not None:
-        from ..io.datasets import write_netcdf
-
-        dataset = result.to_dataset()
-        dataset.attrs["case_file"] = str(case_file)
-        with writing(out):
-            write_netcdf(dataset, out)
-    if json_output:
         summary = result.summary()
         if critical is not None:
             for name in FAMILIES:
                 summary[name].update(critical[name].summary())
-        print_json(summary)
-    else:
-        typer.echo(format_roots(result, case_file, critical))
-        for label, path in (("plots", plot), ("dataset", out)):
-            if path is not None:
-                typer.echo(f"  {label} written to {path}")
+        emit(
+            result,
+            case_file,
+            text=lambda: format_roots(result, case_file, critical),
+            json_output=json_output,
+            plot=target,
+            draw=lambda where: write_plots(result, where, critical),
+            out=out,
+            summary=summary,
+        )

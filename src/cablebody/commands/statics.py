@@ -1,4 +1,4 @@
-"""``cablebody statics CASE.toml``: the equilibrium of one case, printed, plotted or saved."""
+"""``cablebody statics CASE``: the equilibrium of one case, printed, plotted or saved."""
 
 from __future__ import annotations
 
@@ -8,14 +8,18 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..plotting.statics import end_names
 from .common import (
+    FLAG,
+    PLOT_HELP,
     CaseFileArgument,
     NetcdfOption,
+    check_output_file,
+    check_plot_target,
+    emit,
     load_case_or_fail,
+    new_figure,
     one_line_errors,
-    print_json,
-    writing,
+    significant,
 )
 
 if TYPE_CHECKING:
@@ -27,24 +31,28 @@ __all__ = ["command", "format_summary"]
 def format_summary(result: StaticsResult, source: str | Path) -> str:
     """The readable summary printed by ``cablebody statics`` (several lines, no newline at end).
 
+    Tensions and lengths are given to six significant digits, angles to 1e-5 rad.
+
     Parameters
     ----------
     result : StaticsResult
     source : str or Path
         The case file, shown on the first line.
     """
+    from ..plotting.statics import end_names
+
     top_name, bottom_name = end_names(result)
     iterations = "no iteration" if result.iterations == 0 else f"{result.iterations} iterations"
     width = 22
 
     def end(label: str, tension: float, angle: float) -> str:
         return (
-            f"  {label:<{width}}{tension:14.2f} N   angle {angle:8.5f} rad "
+            f"  {label:<{width}}{significant(tension):>14} N   angle {angle:8.5f} rad "
             f"({math.degrees(angle):8.3f} deg)"
         )
 
     def length(label: str, value: float, note: str = "") -> str:
-        return f"  {label:<{width}}{value:14.3f} m   {note}".rstrip()
+        return f"  {label:<{width}}{significant(value):>14} m   {note}".rstrip()
 
     lines = [
         f"{source}: {result.configuration.value} cable of {result.case.cable.length:g} m, "
@@ -59,52 +67,56 @@ def format_summary(result: StaticsResult, source: str | Path) -> str:
     return "\n".join(lines)
 
 
+def draw(result: StaticsResult, plot, title: str) -> list[Path]:
+    """The one statics figure: the shape coloured by tension, tension and angle along it."""
+    figure = new_figure((12, 5))
+    result.plot(ax=figure, kind="overview", title=title)
+    path = plot.file("statics")
+    figure.savefig(path, dpi=120)
+    return [path]
+
+
 def command(
     case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
         typer.Option(
-            "--json", help="Print the end values as JSON (SI: N, rad, m) instead of the summary."
+            "--json",
+            metavar=FLAG,
+            help="Print the end values as JSON (SI: N, rad, m) instead of the summary.",
         ),
     ] = False,
     plot: Annotated[
         Path | None,
         typer.Option(
             "--plot",
-            metavar="FILE.png",
-            help="Draw the shape coloured by tension, and tension and angle along the cable.",
+            metavar="FILE|DIR",
+            help="Draw the shape coloured by tension, and tension and angle along the "
+            f"cable (one figure, CASE_statics.png in a folder). {PLOT_HELP}.",
         ),
     ] = None,
     out: NetcdfOption = None,
 ) -> None:
-    """Equilibrium shape and tension of the cable in CASE.toml.
+    """Equilibrium shape and tension of the cable in CASE.
 
     Prints the configuration, the tensions and angles at both ends, the layback, the depth
     (and the length on the seabed when the case has [seabed]) and how it was solved. Top is
     the towing point, fairlead or tethered body; bottom the free end, towed body or anchor;
     angles are those of the tangent from the horizontal, pointing from bottom to top.
     """
+    target = check_plot_target(plot, case_file, figures=1)
+    check_output_file(out)
+    case = load_case_or_fail(case_file)
     from ..statics import statics
 
-    case = load_case_or_fail(case_file)
-    with one_line_errors(case_file):
+    with one_line_errors(case_file, "statics"):
         result = statics(case)
-    if plot is not None:
-        from ..plotting.statics import statics_figure
-
-        with writing(plot):
-            statics_figure(result, title=str(case_file)).savefig(plot, dpi=120)
-    if out is not None:
-        from ..io.datasets import statics_dataset, write_netcdf
-
-        dataset = statics_dataset(result)
-        dataset.attrs["case_file"] = str(case_file)
-        with writing(out):
-            write_netcdf(dataset, out)
-    if json_output:
-        print_json(result.summary())
-    else:
-        typer.echo(format_summary(result, case_file))
-        for label, path in (("plot", plot), ("dataset", out)):
-            if path is not None:
-                typer.echo(f"  {label} written to {path}")
+        emit(
+            result,
+            case_file,
+            text=lambda: format_summary(result, case_file),
+            json_output=json_output,
+            plot=target,
+            draw=lambda where: draw(result, where, title=str(case_file)),
+            out=out,
+        )

@@ -1,33 +1,33 @@
-"""``cablebody transient CASE.toml``: the towed cable in the time domain through a manoeuvre."""
+"""``cablebody transient CASE``: the towed cable in the time domain through a manoeuvre."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from .common import (
-    EXIT_ANALYSIS_FAILED,
-    EXIT_BAD_INPUT,
+    FLAG,
     CaseFileArgument,
     NetcdfOption,
-    fail,
+    PlotTarget,
+    check_output_file,
+    check_plot_target,
+    emit,
     load_case_or_fail,
+    new_figure,
     one_line_errors,
-    print_json,
-    writing,
+    significant,
 )
 
 if TYPE_CHECKING:
     from ..transient.result import TransientResult
 
-__all__ = ["PLOT_FILES", "command", "format_summary", "write_plots"]
+__all__ = ["FIGURES", "command", "format_summary", "write_plots"]
 
-#: The files ``--plot DIR`` writes.
-PLOT_FILES = ("top_tension.png", "angles.png", "snapshots.png", "overview.png")
+#: The figures ``--plot DIR`` writes, each as ``<case>_<figure>.png``.
+FIGURES = ("top_tension", "angles", "snapshots", "overview")
 
 
 def format_summary(result: TransientResult, source: str | Path) -> str:
@@ -37,58 +37,45 @@ def format_summary(result: TransientResult, source: str | Path) -> str:
         f"{source}: {result.elements} elements, {summary['end_time']:g} s simulated by "
         f"{result.method} ({result.evaluations.get('nfev', 0)} right-hand sides, "
         f"{result.wall_time:.3g} s)",
-        f"  final top tension     {summary['final_top_tension']:12.2f} N   angle "
+        f"  final top tension     {significant(summary['final_top_tension']):>12} N   angle "
         f"{summary['final_top_angle']:.5f} rad",
-        f"  top tension range     {summary['min_top_tension']:12.2f} N to "
-        f"{summary['max_top_tension']:.2f} N",
-        f"  settling time         {summary['settling_time']:12.1f} s   (within 1 % of the final "
-        "top tension from then on)",
+        f"  top tension range     {significant(summary['min_top_tension']):>12} N to "
+        f"{significant(summary['max_top_tension'])} N",
+        f"  settling time         {significant(summary['settling_time'], 4):>12} s   (within "
+        "1 % of the final top tension from then on)",
     ]
     for event in result.slack_events:
         lines.append("  warning: " + event.describe(result.elements, result.case.cable.length))
     return "\n".join(lines)
 
 
-def write_plots(result: TransientResult, directory: Path, title: str, times=None) -> list[Path]:
-    """Write :data:`PLOT_FILES` into ``directory`` (created); returns the paths."""
-    from matplotlib.figure import Figure
-
+def write_plots(result: TransientResult, plot: PlotTarget, times=None) -> list[Path]:
+    """Write :data:`FIGURES` (``<case>_<figure>.png``); returns the paths."""
     from ..plotting.transient import (
         plot_angles,
         plot_snapshots,
         plot_top_tension,
-        transient_figure,
+        plot_transient,
     )
 
-    directory.mkdir(parents=True, exist_ok=True)
     paths = []
     for name, draw in zip(
-        PLOT_FILES[:3],
+        FIGURES[:3],
         (plot_top_tension, plot_angles, lambda r, ax: plot_snapshots(r, ax=ax, times=times)),
         strict=True,
     ):
-        figure = Figure(figsize=(8, 5), layout="constrained")
+        figure = new_figure((8, 5))
         draw(result, ax=figure.add_subplot())
-        figure.suptitle(title)
-        path = directory / name
+        figure.suptitle(plot.stem)
+        path = plot.file(name)
         figure.savefig(path, dpi=110)
         paths.append(path)
-    path = directory / PLOT_FILES[3]
-    transient_figure(result, title=title, times=times).savefig(path, dpi=100)
+    path = plot.file(FIGURES[3])
+    figure = new_figure((13, 8))
+    plot_transient(result, ax=figure, title=plot.stem, times=times)
+    figure.savefig(path, dpi=100)
     paths.append(path)
     return paths
-
-
-@contextmanager
-def _transient_errors(source: Path) -> Iterator[None]:
-    from ..transient.errors import TransientError
-
-    try:
-        yield
-    except TransientError as error:
-        fail(f"{source}: transient failed: {error}", EXIT_ANALYSIS_FAILED)
-    except ValueError as error:  # a towed case is needed, a bad initial state
-        fail(f"{source}: {error}", EXIT_BAD_INPUT)
 
 
 def command(
@@ -99,7 +86,9 @@ def command(
         typer.Option(
             "--plot",
             metavar="DIR",
-            help="Write top_tension.png, angles.png, snapshots.png and overview.png here.",
+            help="Draw into the folder DIR (created if missing; its parent must exist) "
+            "CASE_top_tension.png, CASE_angles.png, CASE_snapshots.png and "
+            "CASE_overview.png.",
         ),
     ] = None,
     snapshot: Annotated[
@@ -115,6 +104,7 @@ def command(
         bool,
         typer.Option(
             "--json",
+            metavar=FLAG,
             help="Print final_top_tension (N), final_top_angle (rad), max_top_tension, "
             "min_top_tension (N) and settling_time (s) as JSON.",
         ),
@@ -143,7 +133,7 @@ def command(
         ),
     ] = None,
 ) -> None:
-    """Transient of the towed cable in CASE.toml while the ship changes speed.
+    """Transient of the towed cable in CASE while the ship changes speed.
 
     The tow speed of the case may be a profile (constant, linear, parabolic or a table of
     times and speeds); [simulation] sets the number of elements, the end time, the output
@@ -151,9 +141,11 @@ def command(
     initial speed. Angles follow the statics: tangent from the horizontal, pointing from
     the free end to the towing point.
     """
+    target = check_plot_target(plot, case_file, figures=None)
+    check_output_file(out)
+    case = load_case_or_fail(case_file)
     from ..transient import transient
 
-    case = load_case_or_fail(case_file)
     overrides = {
         key: value
         for key, value in (("elements", elements), ("end_time", end_time), ("method", method))
@@ -161,23 +153,14 @@ def command(
     }
     if json_output:
         overrides.setdefault("progress", False)
-    with one_line_errors(case_file, analysis="transient"), _transient_errors(case_file):
+    with one_line_errors(case_file, "transient"):
         result = transient(case, **overrides)
-    if plot is not None:
-        with writing(plot):
-            write_plots(result, plot, title=str(case_file), times=snapshot)
-    if out is not None:
-        from ..io.datasets import write_netcdf
-
-        dataset = result.to_dataset()
-        dataset.attrs["case_file"] = str(case_file)
-        with writing(out):
-            write_netcdf(dataset, out)
-    if json_output:
-        summary = result.summary()
-        print_json(summary)
-    else:
-        typer.echo(format_summary(result, case_file))
-        for label, path in (("plots", plot), ("dataset", out)):
-            if path is not None:
-                typer.echo(f"  {label} written to {path}")
+        emit(
+            result,
+            case_file,
+            text=lambda: format_summary(result, case_file),
+            json_output=json_output,
+            plot=target,
+            draw=lambda where: write_plots(result, where, times=snapshot),
+            out=out,
+        )

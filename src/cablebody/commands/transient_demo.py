@@ -13,9 +13,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from ..case import CaseError
+from ..errors import CablebodyError
 from ..io.embedded import embedded_case
-from .common import writing
 
 __all__ = ["MANOEUVRE", "transient_section"]
 
@@ -34,18 +33,17 @@ MANOEUVRE = {
     "simulation.output_interval": "1 s",
     "simulation.progress": False,
 }
-#: Vaz & Patel (1995) Table 2, HA cable, ship accelerating: final angle (rad), tension (N).
-TABLE2_FINAL = (0.620, 3096.0)
+#: The cable and final speed (m/s) of the manoeuvre in Vaz & Patel's Table 2.
+TABLE2_FINAL_STATE = ("HA", 1.235)
 
 
 def transient_section(directory: Path, names: Sequence[str]):
     """The HA manoeuvre's histories and shapes (when its base case is among ``names``)."""
-    import matplotlib.pyplot as plt
-
-    from ..plotting.transient import plot_top_tension, transient_figure
-    from ..statics import StaticsError, statics
-    from ..transient import TransientError, transient
-    from .demo import SectionResult
+    from ..statics import statics
+    from ..transient import transient
+    from .demo import SectionResult, case_progress
+    from .figures import save_figures, transient_figures
+    from .reference import vaz_patel_table2
 
     lines = ["## Transient (Vaz & Patel)", ""]
     if BASE_CASE not in names:
@@ -53,10 +51,17 @@ def transient_section(directory: Path, names: Sequence[str]):
         return SectionResult("transient", {}, "\n".join(lines))
     name = "hopland_HA_accelerating_linear"
     try:
-        case = embedded_case(BASE_CASE).replace(MANOEUVRE)
-        run = transient(case)
-        final = statics(case.replace({"tow.speed": "1.235 m/s"}))
-    except (CaseError, StaticsError, TransientError) as error:
+        with case_progress(1, 1, name, "transient") as progress:
+            try:
+                case = embedded_case(BASE_CASE).replace(MANOEUVRE)
+                run = transient(case)
+                final = statics(case.replace({"tow.speed": "1.235 m/s"}))
+            except CablebodyError:
+                progress["status"] = "failed"
+                raise
+            drawn = transient_figures(run, name, kinds=("overview", "top_tension"))
+            figures = save_figures(drawn, directory, name)
+    except CablebodyError as error:
         message = " ".join(str(error).split())
         lines.append(f"* {name}: failed: {message}")
         return SectionResult(
@@ -68,15 +73,9 @@ def transient_section(directory: Path, names: Sequence[str]):
     summary: dict[str, Any] = run.summary()
     summary["statics_final_top_tension"] = final.top_tension
     summary["statics_final_top_angle"] = final.top_angle
-    summary["vaz_patel_final_top_tension"] = TABLE2_FINAL[1]
-    summary["vaz_patel_final_angle"] = TABLE2_FINAL[0]
-    figures = [directory / f"{name}_overview.png", directory / f"{name}_top_tension.png"]
-    with writing(directory):
-        transient_figure(run, title=name).savefig(figures[0], dpi=100)
-        ax = plot_top_tension(run)
-        ax.figure.savefig(figures[1], dpi=100)
-        plt.close(ax.figure)
-    angle, tension = TABLE2_FINAL
+    angle, tension = vaz_patel_table2()[TABLE2_FINAL_STATE]
+    summary["vaz_patel_final_top_tension"] = tension
+    summary["vaz_patel_final_angle"] = angle
     lines += [
         f"Hopland's HA cable, {run.elements} elements; the ship accelerates linearly from "
         "0.566 to 1.235 m/s between t = 60 s and 180 s (Vaz & Patel eq. 14a, Fig. 7). "

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import freeze_arrays
+from ..errors import InputError
 from ..linear import LinearCable
 from ..linear.equivalent import equivalent_response
 
@@ -110,7 +111,7 @@ def cable_operators(
     """
     omega = np.atleast_1d(np.asarray(omega, float))
     if np.any(~(omega > 0)):
-        raise ValueError("frequency response: the frequencies must be positive")
+        raise InputError("frequency response: the frequencies must be positive")
     lam = 1j * omega
     n = omega.size
     if equivalent_amplitude is None:

@@ -108,6 +108,12 @@ class FrequencyResult:
             out["heave_natural_frequency"] = self.heave_natural_frequency
         return out
 
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
     def to_dataset(self):
         """The result as an :class:`xarray.Dataset` over ``omega``, complex amplitudes
         complex (:func:`cablebody.io.write_netcdf` splits them for the file)."""
@@ -115,12 +121,37 @@ class FrequencyResult:
 
         return frequency_dataset(self)
 
-    def plot(self, directory=None, **kwargs):
-        """Force operators, normalised spring rates (Breslin Fig. 2) and RAOs.
+    def plot(self, ax=None, kind: str = "force_operators", **kwargs):
+        """Draw the result with :mod:`cablebody.plotting.frequency`; writes nothing.
 
-        Returns the figures (:func:`cablebody.plotting.frequency.frequency_figures`); with
-        ``directory``, also writes them there as PNG files.
+        Parameters
+        ----------
+        ax : Axes, sequence of two Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given. A single Axes gets the
+            amplitude panel alone (force operators, RAOs).
+        kind : {"force_operators", "spring_rates", "raos"}
+            The force operators' amplitude and phase
+            (:func:`~cablebody.plotting.frequency.plot_operators`), the normalised spring
+            rates (Breslin Fig. 2, :func:`~cablebody.plotting.frequency.plot_spring_rates`)
+            or, with a buoy, its RAOs (:func:`~cablebody.plotting.frequency.plot_raos`).
+        **kwargs
+            Passed to that function (e.g. ``title="case name"``).
+
+        Returns
+        -------
+        ndarray of matplotlib Axes
+            The panels drawn (two; one for a single given Axes). To write the files,
+            as ``cablebody frequency --plot DIR`` does:
+            ``result.plot(kind=k)[0].figure.savefig(...)`` for each ``k`` in
+            :func:`~cablebody.plotting.frequency.frequency_plot_kinds`.
         """
-        from ..plotting.frequency import frequency_figures
+        from ..plotting import frequency as plots
 
-        return frequency_figures(self, directory=directory, **kwargs)
+        functions = {
+            "force_operators": plots.plot_operators,
+            "spring_rates": plots.plot_spring_rates,
+            "raos": plots.plot_raos,
+        }
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        return functions[kind](self, ax=ax, **kwargs)

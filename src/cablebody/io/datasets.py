@@ -34,10 +34,13 @@ __all__ = [
     "NETCDF_ENGINE",
     "PART",
     "cablebody_version",
+    "failures",
+    "grid_summary",
     "labelled_dataset",
     "merge_complex",
     "provenance_attrs",
     "read_netcdf",
+    "read_only_dataset",
     "separate_complex",
     "write_netcdf",
 ]
@@ -114,6 +117,40 @@ def _variable(name: str, declared: Mapping[str, Variable] | None) -> Variable:
         ) from None
 
 
+def failures(dataset: xr.Dataset) -> dict[str, int]:
+    """The messages of the ``error`` variable and how many points failed with each (most
+    frequent first); ``{}`` when every point succeeded."""
+    counts: dict[str, int] = {}
+    for message in np.asarray(dataset["error"].values).ravel():
+        if message:
+            counts[str(message)] = counts.get(str(message), 0) + 1
+    return dict(sorted(counts.items(), key=lambda item: -item[1]))
+
+
+def grid_summary(dataset: xr.Dataset) -> dict[str, Any]:
+    """The summary of a Dataset over points with an ``error`` variable (a sweep or a
+    stability map): ``dims``, ``sizes``, ``points``, ``failed`` and ``failures``."""
+    counts = failures(dataset)
+    dims = [str(d) for d in dataset["error"].dims]
+    return {
+        "dims": dims,
+        "sizes": {d: int(dataset.sizes[d]) for d in dims},
+        "points": int(dataset["error"].size),
+        "failed": sum(counts.values()),
+        "failures": counts,
+    }
+
+
+def read_only_dataset(dataset: xr.Dataset) -> xr.Dataset:
+    """``dataset`` with the arrays of its data variables made read-only (in place): the
+    Dataset a result holds (``result.to_dataset()`` gives a writable copy)."""
+    for variable in dataset.data_vars.values():
+        data = variable.variable.data
+        if isinstance(data, np.ndarray):
+            data.flags.writeable = False
+    return dataset
+
+
 # --------------------------------------------------------------------------- NetCDF files
 
 
@@ -146,7 +183,8 @@ def separate_complex(dataset: xr.Dataset) -> xr.Dataset:
         variable = dataset[name].variable
         parts = np.stack([variable.values.real, variable.values.imag], axis=-1)
         out[name] = ((*variable.dims, PART), parts, dict(variable.attrs))
-    return out.assign_coords({PART: (PART, list(_PARTS))})
+    label = {"units": "", "long_name": "part of a complex variable (real, imag)"}
+    return out.assign_coords({PART: (PART, list(_PARTS), label)})
 
 
 def merge_complex(dataset: xr.Dataset) -> xr.Dataset:

@@ -13,7 +13,7 @@ the case field) and the outputs of a sweep (each :class:`~cablebody.sweep.Output
 its units and long name).
 
 Units follow CF: ``"1"`` for a dimensionless number or a count, ``""`` for text (labels,
-error messages).
+error messages) and flags (stable or not).
 """
 
 from __future__ import annotations
@@ -110,7 +110,7 @@ def _stability() -> dict[str, Variable]:
                 f"frequency_{family}": Variable(
                     "Hz", f"frequency of the least-damped {family} root"
                 ),
-                f"stable_{family}": Variable("1", f"{family} family stable (1) or not (0)"),
+                f"stable_{family}": Variable("", f"{family} family stable (1) or not (0)"),
                 f"{family}_critical_growth_rate": Variable(
                     "1/s", f"the {family} root at neutral stability"
                 ),

@@ -1,10 +1,9 @@
 """The linearised cable: one implementation for stability (complex lambda) and frequency
 response (lambda = i omega).
 
-STATUS (for the stability engineer): the API below is usable. ``LinearCable``,
-``EndResponse`` (``impedance``, ``displacement``/``force`` bases, ``states``) and the
-segment/ODE transfer are tested (tests/test_linear*.py). Derivation:
-docs/theory/linear_cable.md.
+``LinearCable`` (one equilibrium), its transfers along the cable (:mod:`.transfer`: a
+``Transfer`` family named in ``TRANSFERS``) and their ``EndResponse`` (``impedance``,
+``displacement``/``force`` bases, ``states``). Derivation: docs/theory/linear_cable.md.
 
 Usage
 -----
@@ -22,11 +21,13 @@ Usage
   ``"top"`` (s = L) for a buoy or tethered body on an anchored line, ``"bottom"`` (s = 0)
   for a towed body below a fixed towing point. The end must have a positive tension.
 * ``plane="in-plane"``: 2 x 2 in global (x, z); ``"lateral"``: 1 x 1 in y.
-* ``method="segments"`` (default, ``segments=64``): DeLaurier TN 68's constant-coefficient
+* ``method``: a name of ``TRANSFERS`` or a ``Transfer`` subclass.
+  ``"segments"`` (default, ``segments=64``): DeLaurier TN 68's constant-coefficient
   segments from ``StaticsResult.segments(n)``, exact ``expm`` in each (converges as
-  ``1/n^2``); ``method="magnus"`` integrates the exact coefficients to ``rtol`` (sixth
-  order, grid refined per lambda: the fast accurate one); ``method="ode"`` does the same
-  with ``solve_ivp`` (the independent check).
+  ``1/n^2``); ``"magnus"`` integrates the exact coefficients to ``rtol`` (sixth order,
+  grid refined per lambda: the fast accurate one); ``"ode"`` does the same with
+  ``solve_ivp`` (the independent check). ``cable.transfer(method, **options)`` is the
+  transfer itself, whose ``end_response(lam, at, plane)`` is the same response.
 * ``LinearCable.from_statics(eq, drag="breslin")``: Breslin's App. B (F_u = 0);
   ``rotating_stream=True``: his turning-stream added-mass term (A21);
   ``wall_tension=True``: his Table 1 (default: Table 2, the effective tension).
@@ -51,29 +52,41 @@ from .coefficients import (
     stations_at,
 )
 from .drag import DRAG_LINEARISATIONS, DragDerivatives, drag_derivatives, equivalent_derivatives
-from .errors import LinearisationError
-from .magnus import coefficient_kinks, magnus_response
-from .model import METHODS, LinearCable
-from .transfer import EndResponse, ode_response, segment_response
+from .errors import LinearInputError, LinearisationError, LinearisationNotApplicable
+from .model import LinearCable
+from .transfer import (
+    TRANSFERS,
+    EndResponse,
+    MagnusTransfer,
+    SegmentTransfer,
+    SolveIvpTransfer,
+    Transfer,
+    TransferOptions,
+    coefficient_kinks,
+)
 
 __all__ = [
     "DRAG_LINEARISATIONS",
-    "METHODS",
+    "TRANSFERS",
     "CableConstants",
     "DragDerivatives",
     "EndResponse",
     "Equilibrium",
     "LinearCable",
+    "LinearInputError",
     "LinearisationError",
+    "LinearisationNotApplicable",
+    "MagnusTransfer",
+    "SegmentTransfer",
+    "SolveIvpTransfer",
     "Stations",
+    "Transfer",
+    "TransferOptions",
     "coefficient_kinks",
     "drag_derivatives",
     "equivalent_derivatives",
     "in_plane_matrices",
     "lateral_matrices",
-    "magnus_response",
-    "ode_response",
-    "segment_response",
     "segment_stations",
     "stations_at",
 ]

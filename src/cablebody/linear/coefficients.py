@@ -30,7 +30,7 @@ import numpy as np
 
 from ..statics.result import StaticsResult
 from .drag import DragDerivatives, drag_derivatives
-from .errors import LinearisationError
+from .errors import LinearisationError, LinearisationNotApplicable
 
 __all__ = [
     "CableConstants",
@@ -144,7 +144,7 @@ class Equilibrium:
     @classmethod
     def from_statics(cls, result: StaticsResult, wall_tension: bool = False) -> Equilibrium:
         if result.length_on_seabed > 0:
-            raise LinearisationError(
+            raise LinearisationNotApplicable(
                 f"{result.length_on_seabed:.6g} m of the line rests on the seabed: the "
                 "linear cable model covers fully suspended lines only"
             )

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..loads import DragLaw
+from .errors import LinearInputError
 
 __all__ = [
     "DRAG_LINEARISATIONS",
@@ -102,7 +103,7 @@ def drag_derivatives(
         zero = np.zeros((n, 2, 2))
         return DragDerivatives(zero, zero, np.zeros(n), np.zeros(n))
     if how not in ("jacobian", "breslin"):
-        raise ValueError(f"drag linearisation {how!r}: expected 'jacobian' or 'breslin' here")
+        raise LinearInputError(f"drag linearisation {how!r}: expected 'jacobian' or 'breslin' here")
     flow = _jacobian_matrix(law, density, diameter, v_t, v_n)
     velocity = flow.copy()
     if how == "breslin":

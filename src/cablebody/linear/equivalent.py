@@ -22,7 +22,7 @@ from .coefficients import Stations
 from .drag import DragDerivatives, equivalent_derivatives
 from .errors import LinearisationError
 from .model import LinearCable
-from .transfer import EndResponse, segment_response
+from .transfer import EndResponse, SegmentTransfer
 
 __all__ = ["EquivalentResponse", "equivalent_response", "relative_velocity_amplitudes"]
 
@@ -121,9 +121,12 @@ def equivalent_response(
     force = None
     amplitudes = None
     for iteration in range(1, max_iterations + 1):
-        response = segment_response(
-            np.array([lam]), stations.with_drag(drag), equilibrium, plane, at, cable.rotating_stream
+        transfer = SegmentTransfer(
+            equilibrium=equilibrium,
+            rotating_stream=cable.rotating_stream,
+            stations=stations.with_drag(drag),
         )
+        response = transfer.end_response(np.array([lam]), at=at, plane=plane)
         new_force = response.force[0] @ np.linalg.solve(response.displacement[0], d)
         if force is not None:
             change = np.max(np.abs(new_force - force)) / max(np.max(np.abs(new_force)), 1e-300)

@@ -9,14 +9,10 @@ import numpy as np
 from ..statics.result import StaticsResult
 from .coefficients import Equilibrium, Stations, segment_stations, stations_at
 from .drag import DragDerivatives
-from .errors import LinearisationError
-from .magnus import magnus_response
-from .transfer import EndResponse, ode_response, segment_response
+from .errors import LinearInputError
+from .transfer import EndResponse, Transfer, TransferOptions, transfer_class
 
-__all__ = ["METHODS", "LinearCable"]
-
-#: The ways of transferring the state along the cable (see :mod:`cablebody.linear.transfer`).
-METHODS = ("segments", "magnus", "ode")
+__all__ = ["LinearCable"]
 
 
 @dataclass(frozen=True)
@@ -60,11 +56,13 @@ class LinearCable:
 
         Raises
         ------
-        LinearisationError
-            If part of the line rests on the seabed (not modelled), or ``drag`` is unknown.
+        LinearInputError
+            If ``drag`` is unknown.
+        LinearisationNotApplicable
+            If part of the line rests on the seabed (not modelled).
         """
         if drag not in ("jacobian", "breslin"):
-            raise LinearisationError(
+            raise LinearInputError(
                 f"drag linearisation {drag!r}: expected 'jacobian' or 'breslin' "
                 "(the amplitude-dependent 'equivalent' one is cablebody.linear.equivalent)"
             )
@@ -83,12 +81,24 @@ class LinearCable:
         """The exact coefficients at arc lengths ``s`` (m from the bottom)."""
         return stations_at(self.equilibrium, s, self.drag)
 
+    def transfer(self, method: str | type[Transfer] = "segments", **options) -> Transfer:
+        """The transfer along this cable by ``method``, with the options of
+        :meth:`end_response` (``segments``, ``rtol``, ``points``, ``drag_derivatives``).
+
+        Raises
+        ------
+        LinearInputError
+            For an unknown ``method``, or ``drag_derivatives`` to a transfer that does not
+            take them.
+        """
+        return transfer_class(method).from_cable(self, TransferOptions(**options))
+
     def end_response(
         self,
         growth_rate,
         at: str = "top",
         plane: str = "in-plane",
-        method: str = "segments",
+        method: str | type[Transfer] = "segments",
         segments: int = 64,
         rtol: float = 1e-8,
         points: int = 33,
@@ -105,15 +115,24 @@ class LinearCable:
             or a tethered body, ``"bottom"`` for a towed body below a fixed towing point.
         plane : {"in-plane", "lateral"}
             In the vertical plane of the stream (``x, z``), or out of it (``y``).
-        method : {"segments", "magnus", "ode"}
-            Constant coefficients on ``segments`` equal segments (exact ``expm`` each,
-            DeLaurier TN 68; error ~ 1/n^2), or the exact-coefficient ODE to ``rtol``:
-            by a fourth-order Magnus integrator that refines its grid per growth rate
-            (``points`` coarse steps, the stations of ``states``), or by ``solve_ivp``
-            (``points`` stations; slower, the independent check).
+        method : {"segments", "magnus", "ode"} or Transfer subclass
+            A name of :data:`cablebody.linear.TRANSFERS`: constant coefficients on
+            ``segments`` equal segments (exact ``expm`` each, DeLaurier TN 68; error ~
+            1/n^2), or the exact-coefficient ODE to ``rtol``, by a sixth-order Magnus
+            integrator that refines its grid per growth rate, or by ``solve_ivp``
+            (slower, the independent check). Or a :class:`~cablebody.linear.Transfer`
+            subclass, built by its ``from_cable``.
+        segments : int
+            Segments of the ``segments`` method.
+        rtol : float
+            Relative tolerance of the ``magnus`` and ``ode`` methods.
+        points : int
+            Stations of ``states`` for the ``magnus`` and ``ode`` methods: ``magnus``
+            reports at the ``points + 1`` edges of its coarsest grid (and the kinks of the
+            coefficients), ``ode`` at ``points`` equally spaced stations.
         drag_derivatives : DragDerivatives, optional
             Replace the drag derivatives of the segments (one row per segment), e.g. by
-            an amplitude-dependent equivalent linearisation.
+            an amplitude-dependent equivalent linearisation (``segments`` only).
 
         Returns
         -------
@@ -121,39 +140,18 @@ class LinearCable:
             ``.impedance`` (force on the end's support per unit end displacement,
             ``(m, 2, 2)`` or ``(m, 1, 1)``), the bases ``.displacement`` and ``.force``,
             and ``.states(d)`` along the cable.
+
+        Raises
+        ------
+        LinearInputError
+            For an unknown ``method``, ``at`` or ``plane``.
+        NumericalError
+            If the transfer overflowed or did not converge to ``rtol``.
         """
-        if method == "segments":
-            stations = self.segments(segments)
-            if drag_derivatives is not None:
-                stations = stations.with_drag(drag_derivatives)
-            return segment_response(
-                growth_rate, stations, self.equilibrium, plane, at, self.rotating_stream
-            )
-        if drag_derivatives is not None:
-            raise LinearisationError("drag_derivatives apply to the 'segments' method only")
-        if method == "magnus":
-            return magnus_response(
-                growth_rate,
-                self.equilibrium,
-                self.drag,
-                plane,
-                at,
-                self.rotating_stream,
-                rtol=rtol,
-                steps=points,
-            )
-        if method == "ode":
-            return ode_response(
-                growth_rate,
-                self.equilibrium,
-                self.drag,
-                plane,
-                at,
-                self.rotating_stream,
-                rtol=rtol,
-                points=points,
-            )
-        raise LinearisationError(f"method {method!r}: expected one of {METHODS}")
+        transfer = self.transfer(
+            method, segments=segments, rtol=rtol, points=points, drag_derivatives=drag_derivatives
+        )
+        return transfer.end_response(growth_rate, at=at, plane=plane)
 
     def end_impedance(self, growth_rate, at: str = "top", plane: str = "in-plane", **options):
         """Force on the end's support per unit end displacement, shape ``(m, k, k)``, N/m.

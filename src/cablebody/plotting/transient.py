@@ -1,6 +1,10 @@
 """Plots of a transient run, in the style of Vaz & Patel (1995) Figs 5-11: top tension and
 element angles against time, and snapshots of the cable shape. Drawing only: every number
-comes from the :class:`~cablebody.transient.TransientResult`.
+comes from the :class:`~cablebody.transient.TransientResult`. The axes policy (``ax=None``:
+a pyplot figure; a Figure or Axes: drawn there) is that of :mod:`cablebody.plotting._axes`.
+
+The snapshots are drawn as the statics draws the cable: x from the towing point, which the
+cable trails behind towards -x, and z up, with the free surface.
 """
 
 from __future__ import annotations
@@ -8,6 +12,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ._axes import hold_constant, multi_axes, plain_ticks, single_axes
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -19,48 +25,58 @@ __all__ = [
     "plot_angles",
     "plot_snapshots",
     "plot_top_tension",
-    "transient_figure",
+    "plot_transient",
 ]
 
 
-def _new_axes(**kwargs):
-    import matplotlib.pyplot as plt
-
-    _, ax = plt.subplots(**kwargs)
-    return ax
+def _titled(ax, title: str | None, text: str) -> None:
+    ax.set_title(f"{title}: {text}" if title else text, fontsize=10)
 
 
-def plot_top_tension(result: TransientResult, ax: Axes | None = None, speed: bool = True) -> Axes:
+def plot_top_tension(
+    result: TransientResult, ax: Axes | None = None, speed: bool = True, title: str | None = None
+) -> Axes:
     """Top tension (N) against time (s), with the ship speed on a second axis.
 
     Parameters
     ----------
     result : TransientResult
-    ax : matplotlib Axes, optional
-        Where to draw; a new figure (through pyplot) if not given.
+    ax : matplotlib Axes or Figure, optional
+        Where to draw; a new pyplot figure if not given.
     speed : bool
         Draw the tow speed (m/s, dashed) on a twin axis.
+    title : str, optional
+        The case name, put before the description in the title.
 
     Returns
     -------
     matplotlib Axes
+        The tension's Axes (the speed's twin is ``ax.figure.axes[-1]``); one legend for
+        both curves. A constant tension or speed is drawn mid-axis without tick offset.
     """
-    if ax is None:
-        ax = _new_axes()
-    ax.plot(result.time, result.top_tension, color="tab:blue", label="top tension")
+    ax = single_axes(ax, figsize=(8, 5))
+    handles = ax.plot(result.time, result.top_tension, color="tab:blue", label="top tension")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("top tension (N)", color="tab:blue")
     ax.grid(True, alpha=0.3)
+    hold_constant(ax, result.top_tension)
     if speed:
         twin = ax.twinx()
-        twin.plot(result.time, result.ship_speed, "--", color="tab:gray", label="tow speed")
+        handles += twin.plot(result.time, result.ship_speed, "--", color="tab:gray",
+                             label="tow speed")  # fmt: skip
         twin.set_ylabel("tow speed (m/s)", color="tab:gray")
-    ax.set_title("top tension")
+        hold_constant(twin, result.ship_speed)
+    ax.legend(handles, [h.get_label() for h in handles], loc="center right", fontsize="small")
+    _titled(ax, title, "top tension")
     return ax
 
 
 def plot_angles(
-    result: TransientResult, ax: Axes | None = None, elements=None, degrees: bool = True
+    result: TransientResult,
+    ax: Axes | None = None,
+    elements=None,
+    degrees: bool = True,
+    title: str | None = None,
 ) -> Axes:
     """Element angles against time, one line per element (Vaz & Patel Fig. 7a).
 
@@ -72,13 +88,14 @@ def plot_angles(
         Which elements (0 is at the free end); up to about six, evenly spread, by default.
     degrees : bool
         Angles in degrees (else rad).
+    title : str, optional
+        The case name, put before the description in the title.
 
     Returns
     -------
     matplotlib Axes
     """
-    if ax is None:
-        ax = _new_axes()
+    ax = single_axes(ax, figsize=(8, 5))
     n = result.elements
     if elements is None:
         elements = np.unique(np.linspace(0, n - 1, min(n, 6)).round().astype(int))
@@ -90,7 +107,8 @@ def plot_angles(
     ax.set_ylabel(f"element angle from horizontal ({'deg' if degrees else 'rad'})")
     ax.legend(loc="best", fontsize="small", title="element mid-point")
     ax.grid(True, alpha=0.3)
-    ax.set_title("element angles")
+    hold_constant(ax, scale * result.angle[:, elements])
+    _titled(ax, title, "element angles")
     return ax
 
 
@@ -101,9 +119,14 @@ def default_snapshot_times(result: TransientResult, count: int = 7) -> np.ndarra
 
 
 def plot_snapshots(
-    result: TransientResult, ax: Axes | None = None, times=None, frame: str = "ship"
+    result: TransientResult,
+    ax: Axes | None = None,
+    times=None,
+    frame: str = "ship",
+    title: str | None = None,
 ) -> Axes:
-    """Cable shapes at chosen times (Vaz & Patel Figs 5, 6, 8-11): depth against layback.
+    """Cable shapes at chosen times (Vaz & Patel Figs 5, 6, 8-11), oriented as the statics
+    draws them: the cable trails behind the towing point towards -x, z up.
 
     Parameters
     ----------
@@ -113,61 +136,80 @@ def plot_snapshots(
         Times (s); the nearest output times are drawn. About seven spread over the run by
         default.
     frame : "ship" or "earth"
-        Layback measured from the towing point (ship frame) or positions over ground.
+        x measured from the towing point (ship frame: the layback is minus x at the free
+        end) or positions over ground.
+    title : str, optional
+        The case name, put before the description in the title.
 
     Returns
     -------
     matplotlib Axes
+        With the free surface drawn for a case in a liquid.
     """
     import matplotlib as mpl
 
-    if ax is None:
-        ax = _new_axes()
+    from .statics import draw_free_surface
+
     if frame not in ("ship", "earth"):
         raise ValueError(f"frame must be 'ship' or 'earth', got {frame!r}")
+    ax = single_axes(ax, figsize=(7, 6))
     times = default_snapshot_times(result) if times is None else np.atleast_1d(times)
     colours = mpl.colormaps["viridis"](np.linspace(0, 0.9, len(times)))
     for time, colour in zip(times, colours, strict=True):
         index = int(np.argmin(np.abs(result.time - time)))
         if frame == "ship":
-            x = result.x[index, -1] - result.x[index]  # layback behind the towing point
+            x = result.x[index] - result.x[index, -1]  # behind the towing point: x < 0
         else:
             x = result.x_earth[index]
-        ax.plot(x, result.z[index], "-o", markersize=2.5, color=colour,
-                label=f"t = {result.time[index]:.0f} s")
-    ax.set_xlabel("layback (m)" if frame == "ship" else "x over ground (m)")
+        ax.plot(
+            x,
+            result.z[index],
+            "-o",
+            markersize=2.5,
+            color=colour,
+            label=f"t = {result.time[index]:.0f} s",
+        )
+    draw_free_surface(ax, result.case)
+    ax.set_xlabel("x from the towing point (m)" if frame == "ship" else "x over ground (m)")
     ax.set_ylabel("z (m, up)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.legend(loc="best", fontsize="small")
     ax.grid(True, alpha=0.3)
-    ax.set_title("cable shape")
+    plain_ticks(ax, "both")
+    _titled(ax, title, "cable shape")
     return ax
 
 
-def transient_figure(result: TransientResult, title: str | None = None, times=None):
+def plot_transient(result: TransientResult, ax=None, *, title: str | None = None, times=None):
     """One figure of a run: top tension, element angles and shape snapshots.
-
-    Made without pyplot (no GUI backend), for files written by the command line and the
-    demo: ``transient_figure(run).savefig("run.png")``.
 
     Parameters
     ----------
     result : TransientResult
+    ax : Figure, optional
+        The figure to draw on (the command line passes one made without pyplot); a new
+        pyplot figure if not given.
     title : str, optional
+        Figure title (the case name).
     times : sequence of float, optional
         Snapshot times (s) for the shape panel.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    ndarray of three matplotlib Axes
+        Top tension, element angles, snapshots (the tow speed's twin axis is a fourth Axes
+        of the figure).
     """
-    from matplotlib.figure import Figure
 
-    figure = Figure(figsize=(13, 8), layout="constrained")
-    grid = figure.add_gridspec(2, 2)
-    plot_top_tension(result, ax=figure.add_subplot(grid[0, 0]))
-    plot_angles(result, ax=figure.add_subplot(grid[1, 0]))
-    plot_snapshots(result, ax=figure.add_subplot(grid[:, 1]), times=times)
+    def layout(figure):
+        grid = figure.add_gridspec(2, 2)
+        return [figure.add_subplot(grid[0, 0]), figure.add_subplot(grid[1, 0]),
+                figure.add_subplot(grid[:, 1])]  # fmt: skip
+
+    axes = multi_axes(ax, 3, layout, figsize=(13, 8))
+    plot_top_tension(result, ax=axes[0])
+    plot_angles(result, ax=axes[1])
+    plot_snapshots(result, ax=axes[2], times=times)
     if title:
-        figure.suptitle(title)
-    return figure
+        axes[0].figure.suptitle(title)
+    return axes

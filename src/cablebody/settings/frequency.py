@@ -107,6 +107,8 @@ class FrequencySettings(BaseModel):
     count: int = Field(default=100, ge=1, le=100_000)
     spacing: Literal["linear", "log"] = "linear"
     values: tuple[AngularFrequency, ...] | None = None
+    # the keys of cablebody.linear.TRANSFERS (a test keeps them equal; the models layer
+    # does not import the linear cable)
     method: Literal["magnus", "segments", "ode"] = "magnus"
     segments: int = Field(default=64, ge=1, le=100_000)
     rtol: float = Field(default=1e-8, ge=1e-13, lt=1e-2)

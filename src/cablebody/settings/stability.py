@@ -94,9 +94,10 @@ class StabilitySettings(BaseModel):
         DeLaurier TN 68's constant-coefficient segments of the equilibrium. ``auto`` uses
         enough that no segment turns by more than 0.05 rad or changes its tension by more
         than 5 % (at least 1, at most 32).
-    method : {"segments", "ode"}
-        Transfer along the cable: exact per segment, or the variable-coefficient ODE
-        (:class:`cablebody.linear.LinearCable`).
+    method : {"segments", "magnus", "ode"}
+        Transfer along the cable (a name of :data:`cablebody.linear.TRANSFERS`): exact
+        per DeLaurier segment, or the variable-coefficient ODE to ``rtol = 1e-8`` by the
+        sixth-order Magnus integrator or by ``solve_ivp``.
     drag : {"jacobian", "breslin"}
         Linearisation of the cable's drag (:mod:`cablebody.linear.drag`).
     root_finder : str
@@ -120,7 +121,9 @@ class StabilitySettings(BaseModel):
 
     model: Literal["cable", "light-cable"] = "cable"
     segments: int | Literal["auto"] = "auto"
-    method: Literal["segments", "ode"] = "segments"
+    # the keys of cablebody.linear.TRANSFERS (a test keeps them equal; the models layer
+    # does not import the linear cable)
+    method: Literal["segments", "magnus", "ode"] = "segments"
     drag: Literal["jacobian", "breslin"] = "jacobian"
     root_finder: str = "argument"
     tolerance: float = Field(default=1e-12, ge=1e-15, lt=1e-3)

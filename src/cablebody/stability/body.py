@@ -30,12 +30,13 @@ from ..bodies.rigid import RigidBody
 from ..case import Configuration
 from ..statics.result import StaticsResult
 from .errors import StabilityInputError
+from .families import check_family
 
-__all__ = ["FAMILIES", "BodyEquations", "FamilyEquations", "cross", "linear_body"]
+__all__ = ["FAMILY_SLOTS", "BodyEquations", "FamilyEquations", "cross", "linear_body"]
 
-#: The two families and the coordinates (indices into q) and cable-force components
-#: (indices into x, y, z) of each.
-FAMILIES: dict[str, tuple[tuple[int, int, int], tuple[int, ...]]] = {
+#: The coordinates (indices into q) and cable-force components (indices into x, y, z) of
+#: each of the two families (:data:`cablebody.stability.families.FAMILIES`).
+FAMILY_SLOTS: dict[str, tuple[tuple[int, int, int], tuple[int, ...]]] = {
     "longitudinal": ((0, 2, 4), (0, 2)),
     "lateral": ((1, 3, 5), (1,)),
 }
@@ -121,9 +122,7 @@ class BodyEquations:
 
     def family(self, name: str) -> FamilyEquations:
         """The equations of one family (``"longitudinal"`` or ``"lateral"``)."""
-        if name not in FAMILIES:
-            raise ValueError(f"family must be one of {tuple(FAMILIES)}, got {name!r}")
-        coords, components = FAMILIES[name]
+        coords, components = FAMILY_SLOTS[check_family(name)]
         index = np.ix_(range(3), coords, coords)
         return FamilyEquations(
             name,
@@ -267,7 +266,7 @@ def _dimensional(rigid: RigidBody, density, speed, area) -> dict[str, np.ndarray
 
 
 def _check_separation(coefficients: np.ndarray) -> None:
-    long, lat = FAMILIES["longitudinal"][0], FAMILIES["lateral"][0]
+    long, lat = FAMILY_SLOTS["longitudinal"][0], FAMILY_SLOTS["lateral"][0]
     coupling = np.max(np.abs(coefficients[np.ix_(range(3), long, lat)]))
     coupling = max(coupling, np.max(np.abs(coefficients[np.ix_(range(3), lat, long)])))
     scale = np.max(np.abs(coefficients)) or 1.0

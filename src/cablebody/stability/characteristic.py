@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -38,7 +39,7 @@ from .._frozen import freeze_arrays
 from ..linear import EndResponse
 from .body import FamilyEquations
 
-__all__ = ["CableEnd", "CharacteristicFunction", "ModeShape"]
+__all__ = ["CableEnd", "CharacteristicFunction", "CharacteristicModel", "ModeShape"]
 
 #: ``lambda -> EndResponse`` of the cable end that carries the body, the other end fixed.
 CableEnd = Callable[[np.ndarray], EndResponse]
@@ -73,6 +74,34 @@ class ModeShape:
 
     def __post_init__(self):
         freeze_arrays(self)
+
+
+@runtime_checkable
+class CharacteristicModel(Protocol):
+    """What the stability solver needs of one family's model: DeLaurier's
+    :class:`CharacteristicFunction` and the light-cable model's
+    :class:`~cablebody.stability.light_cable.LightCableFamily` are both one.
+
+    Attributes
+    ----------
+    family : {"longitudinal", "lateral"}
+    """
+
+    @property
+    def family(self) -> str: ...
+
+    def log_value(self, lam) -> np.ndarray:
+        """``log F(lambda)`` at an array of growth rates, shape (m,), complex."""
+        ...
+
+    def mode_shape(self, lam: complex) -> ModeShape:
+        """The mode of a root ``lam``."""
+        ...
+
+    def all_roots(self) -> np.ndarray | None:
+        """Every root at once (1/s) when the model can give them (a polynomial), else
+        None: the roots are then searched for in a region by a root finder."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -113,6 +142,10 @@ class CharacteristicFunction:
     @property
     def family(self) -> str:
         return self.body.name
+
+    def all_roots(self) -> None:
+        """None: ``F`` is transcendental, its roots are searched for in a region."""
+        return None
 
     def _system(self, lam: np.ndarray, end: CableEnd | None = None):
         response = (end or self.cable_end)(lam)

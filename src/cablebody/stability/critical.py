@@ -27,9 +27,10 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._frozen import freeze_arrays
-from ..case import Case, CaseError
-from ..statics.errors import StaticsError
-from .errors import StabilityError
+from ..case import Case
+from ..errors import NoAnswerError, NumericalError
+from .errors import StabilityError, StabilityInputError
+from .families import check_family
 from .problem import StabilityProblem
 from .roots import Region
 from .solver import polish, solve_family
@@ -89,9 +90,35 @@ class CriticalPoint:
             return None
         return self.growth_rate * self.span / (2 * self.speed)
 
-    def summary(self, key: str = "critical_length") -> dict:
-        """``{key: value, "critical_frequency_hz": ...}`` (SI; None when no crossing)."""
-        return {key: self.value, "critical_frequency_hz": self.frequency_hz}
+    @property
+    def key(self) -> str:
+        """The summary's name of the value: ``critical_length`` for ``cable.length``,
+        ``critical_speed`` for a speed (``tow.speed``, ``fluid.current``), else
+        ``critical_value``."""
+        if self.parameter == "cable.length":
+            return "critical_length"
+        if self.parameter in ("tow.speed", "fluid.current"):
+            return "critical_speed"
+        return "critical_value"
+
+    def summary(self) -> dict:
+        """``{"critical_length" (or "critical_speed", "critical_value"): value,
+        "critical_frequency_hz": ...}``, SI, None when there is no crossing."""
+        return {self.key: self.value, "critical_frequency_hz": self.frequency_hz}
+
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
+    def plot(self, ax=None, **kwargs):
+        """The sampled margins against the parameter with the crossing marked
+        (:func:`cablebody.plotting.stability.plot_critical`); returns the Axes, writes
+        nothing. ``**kwargs``: ``unit=("ft", 0.3048)``, ``title="case name"``."""
+        from ..plotting.stability import plot_critical
+
+        return plot_critical(self, ax=ax, **kwargs)
 
     def to_dataset(self):
         """The sampled margins over ``value`` and the crossing root, as an
@@ -131,14 +158,20 @@ def critical_value(
     xtol : float
         Relative tolerance on the critical value.
 
+    A sample at which the analysis has no answer (no equilibrium, a failed search) is
+    recorded as a NaN margin with its message.
+
     Raises
     ------
+    StabilityInputError
+        For bounds that are not ``0 < low < high``, or an unknown family.
     StabilityError
         If the crossing root cannot be followed across the bracket.
     """
+    check_family(family)
     low, high = float(bounds[0]), float(bounds[1])
     if not 0 < low < high:
-        raise ValueError(f"bounds must satisfy 0 < low < high, got {bounds}")
+        raise StabilityInputError(f"bounds must satisfy 0 < low < high, got {bounds}")
     values = np.geomspace(low, high, int(points))
     margins = np.full(len(values), np.nan)
     leading: list[complex | None] = [None] * len(values)
@@ -149,7 +182,7 @@ def critical_value(
         try:
             problem = _problem(case, path, value)
             roots = solve_family(problem, family, region, modes=False)
-        except (StaticsError, CaseError, StabilityError) as error:
+        except (NoAnswerError, NumericalError) as error:
             messages.append(f"{path} = {value:.6g}: {' '.join(str(error).split())}")
             continue
         if not roots.complete:
@@ -278,10 +311,10 @@ def critical_speed(
         path, speed = "tow.speed", case.tow.initial_speed
     else:
         if not isinstance(case.fluid.current, float):
-            raise StabilityError("a critical speed needs a uniform stream (fluid.current)")
+            raise StabilityInputError("a critical speed needs a uniform stream (fluid.current)")
         path, speed = "fluid.current", case.fluid.current
     if not speed > 0:
-        raise StabilityError(f"{path} is {speed:g}: a critical speed needs a moving stream")
+        raise StabilityInputError(f"{path} is {speed:g}: a critical speed needs a moving stream")
     given = case.stability.speed_range
     if bounds is None:
         bounds = given if given is not None else (0.2 * speed, 3.0 * speed)

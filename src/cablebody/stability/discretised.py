@@ -24,6 +24,7 @@ import numpy as np
 from scipy.linalg import eig
 
 from ..linear import in_plane_matrices, lateral_matrices
+from .errors import StabilityInputError
 from .problem import StabilityProblem
 
 __all__ = ["chebyshev", "discretised_eigenvalues", "matrix_polynomial"]
@@ -35,7 +36,7 @@ def chebyshev(n: int) -> tuple[np.ndarray, np.ndarray]:
     Trefethen, *Spectral Methods in MATLAB* (2000), ``cheb``, with the points reordered.
     """
     if n < 1:
-        raise ValueError("n must be at least 1")
+        raise StabilityInputError(f"Chebyshev points: n must be at least 1, got {n}")
     x = -np.cos(np.pi * np.arange(n + 1) / n)
     c = np.ones(n + 1)
     c[0] = c[-1] = 2.0

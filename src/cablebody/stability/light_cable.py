@@ -117,6 +117,11 @@ class LightCableFamily:
         values = eig(a, b, right=False)
         return values[np.isfinite(values)]
 
+    def all_roots(self) -> np.ndarray:
+        """Every root: :meth:`polynomial_roots` (the model's characteristic equation is a
+        polynomial, so no search is needed)."""
+        return self.polynomial_roots()
+
     def log_value(self, lam) -> np.ndarray:
         """``log det P(lambda)``, shape (m,), complex (for the root finders' interface)."""
         lam = np.atleast_1d(np.asarray(lam, complex))[:, None, None]

@@ -12,22 +12,23 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from .._frozen import freeze_arrays
 from ..case import Case, CaseError
-from ..statics.errors import StaticsError
-from .errors import StabilityError
+from ..errors import NoAnswerError, NumericalError
+from .families import FAMILIES as FAMILY_NAMES
 from .problem import StabilityProblem
 from .result import FamilyRoots
 from .roots import Region
-from .solver import FAMILY_NAMES, solve_family
+from .solver import solve_family
 
-__all__ = ["RootLocus", "root_locus", "stability_map"]
+__all__ = ["RootLocus", "StabilityMap", "root_locus", "stability_map"]
 
-_FAILURES = (StaticsError, CaseError, StabilityError)
+_FAILURES = (NoAnswerError, NumericalError)  # a failed point is a value (errors.py)
 
 
 @dataclass(frozen=True)
@@ -59,6 +60,18 @@ class RootLocus:
         if name not in FAMILY_NAMES:
             raise ValueError(f"family must be one of {FAMILY_NAMES}, got {name!r}")
         return getattr(self, name)
+
+    def summary(self) -> dict:
+        """``{"parameter", "values", "<family>_margin": [...], "failures"}``: the largest
+        real part of each family at each value (1/s; None where the analysis failed), SI."""
+        out: dict = {"parameter": self.parameter, "values": [float(v) for v in self.values]}
+        for name in FAMILY_NAMES:
+            out[f"{name}_margin"] = [None if np.isnan(m) else float(m)
+                                     for m in self.margins(name)]
+        out["failures"] = {
+            f"{v:.6g}": e for v, e in zip(self.values, self.errors, strict=True) if e
+        }
+        return out
 
     def margins(self, family: str = "lateral") -> np.ndarray:
         """Largest real part of the family at each value, 1/s (NaN where it failed)."""
@@ -94,17 +107,41 @@ class RootLocus:
             return np.full((len(rows), 0), np.nan, complex)
         return np.array(columns, complex).T
 
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
     def to_dataset(self):
         """An :class:`xarray.Dataset` over (value, root), NaN-padded, units in attrs."""
         from ..io.stability import locus_dataset
 
         return locus_dataset(self)
 
-    def plot(self, family: str = "lateral", ax=None, **kwargs):
-        """Root locus in the complex plane (CR-2021 Figs 18-19 style)."""
-        from ..plotting.stability import plot_locus
+    def plot(self, ax=None, family: str = "lateral", kind: str = "locus", **kwargs):
+        """Draw the locus with :mod:`cablebody.plotting.stability`; writes nothing.
 
-        return plot_locus(self, family=family, ax=ax, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib Axes, pair of Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given.
+        family : {"longitudinal", "lateral"}
+        kind : {"locus", "real_part"}
+            ``"locus"``: the branches in the complex plane, coloured by the parameter
+            (:func:`~cablebody.plotting.stability.plot_locus`), returns an Axes;
+            ``"real_part"``: real and imaginary parts against the parameter (CR-2021
+            Fig. 13, :func:`~cablebody.plotting.stability.plot_real_part`, ``critical=``
+            to mark a :class:`CriticalPoint`), an array of two Axes.
+        **kwargs
+            Passed to that function (``unit=("ft", 0.3048)``, ``title="case name"``).
+        """
+        from ..plotting import stability as plots
+
+        functions = {"locus": plots.plot_locus, "real_part": plots.plot_real_part}
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        return functions[kind](self, family=family, ax=ax, **kwargs)
 
 
 def _solve(case: Case, region: Region | None, families) -> tuple[dict, str]:
@@ -196,7 +233,7 @@ def stability_map(
     workers: int = 1,
     progress: bool = True,
     executor=None,
-):
+) -> StabilityMap:
     """Stable / unstable and the margin of each family over a grid of two parameters.
 
     Parameters
@@ -217,24 +254,30 @@ def stability_map(
 
     Returns
     -------
-    xarray.Dataset
-        Over ``(x, y)``: ``margin_<family>`` (1/s; negative is stable),
-        ``frequency_<family>`` (Hz, of the least-damped root), ``stable_<family>``, and
-        ``error`` (the message where the analysis failed, else ``""``).
-    """
-    import xarray as xr
+    StabilityMap
+        Its Dataset over the two paths (SI coordinates with units):
+        ``margin_<family>`` (1/s; negative is stable), ``frequency_<family>`` (Hz, of the
+        least-damped root), ``stable_<family>``, and ``error`` (the message where the
+        analysis failed, else ``""``); NaN where the analysis failed.
 
+    Raises
+    ------
+    CaseError
+        Before any work: an unknown path or a value of the wrong dimension.
+    """
     (x_path, x_values), (y_path, y_values) = x, y
     x_values, y_values = list(x_values), list(y_values)
     families = tuple(families)
+    # The points run on the sweep's executors and grid (cablebody.sweep), the one way to
+    # run many cases; imported here because the sweep sits above the analyses.
+    from ..sweep.executors import make_executor
+    from ..sweep.grid import SweepGrid
+
+    grid = SweepGrid.full(case, {x_path: x_values, y_path: y_values})
     if region is None:
         region = StabilityProblem.from_case(case).region
     jobs = [(case, x_path, xv, y_path, yv, region, families) for xv in x_values for yv in y_values]
     description = f"stability map {x_path} x {y_path}"
-    # The points run on the sweep's executors (cablebody.sweep), the one way to run many
-    # cases; imported here because the sweep sits above the analyses.
-    from ..sweep.executors import make_executor
-
     runner = make_executor(executor or ("processes" if workers > 1 else "serial"), workers)
     results: list = [None] * len(jobs)
     arrivals = _progress(
@@ -242,8 +285,8 @@ def stability_map(
     )
     for index, result in arrivals:
         results[index] = result
-    shape = (len(x_values), len(y_values))
-    data = {}
+    shape = grid.shape
+    maps = {}
     for name in families:
         margin = np.full(shape, np.nan)
         frequency = np.full(shape, np.nan)
@@ -253,31 +296,69 @@ def stability_map(
                 i, j = divmod(index, len(y_values))
                 margin[i, j], frequency[i, j], complete = values[name]
                 stable[i, j] = complete and margin[i, j] < 0
-        data[f"margin_{name}"] = (
-            ("x", "y"),
-            margin,
-            {"units": "1/s", "long_name": f"largest real part of the {name} roots"},
-        )
-        data[f"frequency_{name}"] = (
-            ("x", "y"),
-            frequency,
-            {"units": "Hz", "long_name": f"frequency of the least-damped {name} root"},
-        )
-        data[f"stable_{name}"] = (("x", "y"), stable, {"long_name": f"{name} family stable"})
+        maps[name] = {"margin": margin, "frequency": frequency, "stable": stable}
     errors = np.array([error for _, error in results], dtype=object).reshape(shape)
-    data["error"] = (("x", "y"), errors.astype(str), {"long_name": "why the point failed"})
-    coords = {
-        "x": ("x", [_number(case, x_path, v) for v in x_values], {"long_name": x_path}),
-        "y": ("y", [_number(case, y_path, v) for v in y_values], {"long_name": y_path}),
-    }
-    dataset = xr.Dataset(data, coords=coords)
-    dataset.attrs.update(
-        {
-            "title": "cablebody stability map",
-            "x_parameter": x_path,
-            "y_parameter": y_path,
-            "region_real": list(region.real),
-            "region_imag": list(region.imag),
-        }
+    from ..io.stability import map_dataset
+
+    dataset = map_dataset(
+        case, grid.parameters, grid.coordinates, grid.units, maps, errors.astype(str), region
     )
-    return dataset
+    return StabilityMap(dataset, grid.parameters, families)
+
+
+@dataclass(frozen=True, eq=False)
+class StabilityMap:
+    """The stability of each family over a grid of two case parameters.
+
+    Attributes
+    ----------
+    dataset : xarray.Dataset
+        Over the two paths (see :func:`stability_map`); its arrays are read-only,
+        :meth:`to_dataset` gives a copy to change.
+    parameters : (str, str)
+        The two dotted case paths, in the order of the dimensions.
+    families : tuple of str
+    """
+
+    dataset: Any
+    parameters: tuple[str, ...]
+    families: tuple[str, ...]
+
+    def __post_init__(self):
+        from ..io.datasets import read_only_dataset
+
+        read_only_dataset(self.dataset)
+
+    def __getitem__(self, name: str):
+        """A variable or coordinate of the Dataset: ``result["margin_lateral"]``."""
+        return self.dataset[name]
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.dataset
+
+    def summary(self) -> dict[str, Any]:
+        """``parameters``, ``families``, and the Dataset's ``dims``, ``sizes``, ``points``,
+        ``failed`` and ``failures`` (message: count), JSON-able."""
+        from ..io.datasets import grid_summary
+
+        return {
+            "parameters": list(self.parameters),
+            "families": list(self.families),
+            **grid_summary(self.dataset),
+        }
+
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
+    def to_dataset(self):
+        """A (deep, writable) copy of the Dataset, e.g. for :func:`cablebody.io.write_netcdf`."""
+        return self.dataset.copy(deep=True)
+
+    def plot(self, ax=None, **kwargs):
+        """The map (:func:`cablebody.plotting.sweep.plot_sweep`)."""
+        from ..plotting.sweep import plot_sweep
+
+        return plot_sweep(self.dataset, ax=ax, **kwargs)

@@ -1,7 +1,7 @@
 """The stability problem of one case: its equilibrium, body, cable and characteristic functions.
 
 :class:`StabilityProblem` is what the solver works on: it solves the statics once, builds
-the body's linearised equations (:mod:`.body`) and the linearised cable
+the body's linearised equations (:mod:`~cablebody.stability.body`) and the linearised cable
 (:class:`cablebody.linear.LinearCable`), and hands out one characteristic function per
 family, DeLaurier's (:mod:`.characteristic`) or the light-cable model's
 (:mod:`.light_cable`), with the default region of the complex plane to search.
@@ -16,13 +16,15 @@ from functools import cached_property
 import numpy as np
 
 from ..case import Case
-from ..linear import LinearCable, LinearisationError, Stations, segment_response
+from ..errors import InputError
+from ..linear import LinearCable, LinearisationError, SegmentTransfer, Stations, Transfer
 from ..settings.stability import StabilitySettings
 from ..statics import statics as solve_statics
 from ..statics.result import StaticsResult
-from .body import FAMILIES, BodyEquations, linear_body
-from .characteristic import CharacteristicFunction
+from .body import BodyEquations, linear_body
+from .characteristic import CharacteristicFunction, CharacteristicModel
 from .errors import StabilityInputError
+from .families import CABLE_PLANES, FAMILIES, check_family
 from .light_cable import LightCableFamily
 from .roots import ROOT_FINDERS, Region, RootFinder
 
@@ -35,6 +37,12 @@ _SEGMENT_TURN, _SEGMENT_TENSION, _MAX_AUTO = 0.05, 0.05, 32
 
 #: Stations along the cable at which a mode shape is reported (at least).
 _MODE_POINTS = 32
+
+#: Chebyshev intervals per element of the discretised eigenproblem that seeds a root
+#: finder (:meth:`StabilityProblem.seeds`): its eigenvalues converge spectrally, and at
+#: 12 the body's and the low cable modes lie well within Newton's reach of the exact
+#: roots (tests/test_stability_methods.py), which is all a seed needs.
+_SEED_POINTS = 12
 
 
 def refined(stations: Stations, pieces: int) -> Stations:
@@ -127,29 +135,33 @@ class StabilityProblem:
     def cable(self) -> LinearCable:
         try:
             return LinearCable.from_statics(self.equilibrium, drag=self.settings.drag)
-        except LinearisationError as error:
+        except (InputError, LinearisationError) as error:
             raise StabilityInputError(str(error)) from None
 
-    def cable_end(self, family: str, refine: int = 1):
-        """``lambda -> EndResponse`` at the body's end, the other end fixed.
+    def transfer(self, refine: int = 1) -> Transfer:
+        """The transfer along the cable of the settings' ``method``.
 
-        ``refine`` cuts every segment into that many equal pieces with the same
-        coefficients (the same solution, reported at more stations: for mode shapes).
+        ``refine`` cuts every one of DeLaurier's segments (``method = "segments"``) into
+        that many equal pieces with the same coefficients: the same solution, reported at
+        more stations (for mode shapes). The exact-coefficient transfers report at their
+        own stations.
         """
-        plane = "in-plane" if family == "longitudinal" else "lateral"
-        cable, at = self.cable, self.body.end
         if self.settings.method == "segments":
-            stations, equilibrium = refined(self.stations, refine), cable.equilibrium
+            return SegmentTransfer(
+                equilibrium=self.cable.equilibrium, stations=refined(self.stations, refine)
+            )
+        return self.cable.transfer(self.settings.method)
 
-            def response(lam):
-                return segment_response(lam, stations, equilibrium, plane=plane, at=at)
+    def cable_end(self, family: str, refine: int = 1):
+        """``lambda -> EndResponse`` at the body's end, the other end fixed (``refine`` as
+        :meth:`transfer`)."""
+        plane = CABLE_PLANES[check_family(family)]
+        transfer, at = self.transfer(refine), self.body.end
 
-            return response
+        def response(lam):
+            return transfer.end_response(lam, at=at, plane=plane)
 
-        def integrated(lam):
-            return cable.end_response(lam, at=at, plane=plane, method="ode")
-
-        return integrated
+        return response
 
     @cached_property
     def stations(self) -> Stations:
@@ -159,7 +171,7 @@ class StabilityProblem:
     # ------------------------------------------------------------------ the models
     def characteristic(self, family: str) -> CharacteristicFunction:
         """DeLaurier's characteristic function of one family."""
-        _check_family(family)
+        check_family(family)
         refine = max(1, math.ceil(_MODE_POINTS / self.segments))
         return CharacteristicFunction.build(
             self.body.family(family),
@@ -170,7 +182,7 @@ class StabilityProblem:
 
     def light_cable(self, family: str) -> LightCableFamily:
         """The light-cable model of one family."""
-        _check_family(family)
+        check_family(family)
         props = self.case.cable.properties(self.case.fluid.density, self.case.fluid.gravity)
         return LightCableFamily.build(
             self.body.family(family),
@@ -181,11 +193,18 @@ class StabilityProblem:
             self.body.end,
         )
 
-    def model(self, family: str):
+    def model(self, family: str) -> CharacteristicModel:
         """The family's characteristic function in the case's ``model``."""
         if self.settings.model == "light-cable":
             return self.light_cable(family)
         return self.characteristic(family)
+
+    def seeds(self, family: str) -> np.ndarray:
+        """Approximate roots of a family, 1/s, for a root finder that ``needs_seeds``: the
+        eigenvalues of the discretised eigenproblem (:mod:`.discretised`), unsorted."""
+        from .discretised import discretised_eigenvalues  # it builds on this module
+
+        return discretised_eigenvalues(self, check_family(family), points=_SEED_POINTS)
 
     # ------------------------------------------------------------------ where to look
     @cached_property
@@ -232,8 +251,3 @@ class StabilityProblem:
 
     def root_finder(self) -> RootFinder:
         return ROOT_FINDERS[self.settings.root_finder](tolerance=self.settings.tolerance)
-
-
-def _check_family(family: str) -> None:
-    if family not in FAMILIES:
-        raise ValueError(f"family must be one of {tuple(FAMILIES)}, got {family!r}")

@@ -17,11 +17,13 @@ import numpy as np
 
 from ..case import Case
 from ..statics.result import StaticsResult
-from .characteristic import ModeShape
+from .characteristic import CharacteristicModel, ModeShape
+from .families import check_family
 from .roots import Region
 
 if TYPE_CHECKING:
     from .critical import CriticalPoint
+    from .problem import StabilityProblem
 
 __all__ = ["FamilyRoots", "StabilityResult", "StabilityRoot"]
 
@@ -126,8 +128,8 @@ class FamilyRoots(Sequence):
     complete : bool
         Every root the argument principle counted in the region was found and verified
         (always True for the light-cable polynomial).
-    count : int
-        Roots in the searched contour, conjugates included (-1: not counted).
+    count : int or None
+        Roots in the searched contour, conjugates included (None: not counted).
     evaluations : int
         Evaluations of the characteristic function.
     messages : tuple of str
@@ -139,7 +141,7 @@ class FamilyRoots(Sequence):
     region: Region
     model: str = "cable"
     complete: bool = True
-    count: int = -1
+    count: int | None = None
     evaluations: int = 0
     messages: tuple[str, ...] = ()
 
@@ -192,6 +194,9 @@ class StabilityResult:
     longitudinal, lateral : FamilyRoots
     segments : int
         DeLaurier segments of the cable model (0 for the light-cable model).
+    problem : StabilityProblem, optional
+        The problem the roots were found for (the verb sets it); :meth:`characteristic`
+        rebuilds it from ``case`` and ``equilibrium`` when it is not given.
     """
 
     case: Case
@@ -199,11 +204,22 @@ class StabilityResult:
     longitudinal: FamilyRoots
     lateral: FamilyRoots
     segments: int = 0
+    problem: StabilityProblem | None = field(default=None, repr=False, compare=False)
 
     def family(self, name: str) -> FamilyRoots:
-        if name not in ("longitudinal", "lateral"):
-            raise ValueError(f"family must be 'longitudinal' or 'lateral', got {name!r}")
-        return getattr(self, name)
+        """The roots of one family (``"longitudinal"`` or ``"lateral"``)."""
+        return getattr(self, check_family(name))
+
+    def characteristic(self, family: str) -> CharacteristicModel:
+        """The characteristic function whose roots these are, for one family: DeLaurier's
+        or the light-cable model's, as the case's ``model`` says (``log_value`` for
+        DeLaurier's zero curves, ``mode_shape`` for any other root)."""
+        problem = self.problem
+        if problem is None:
+            from .problem import StabilityProblem
+
+            problem = StabilityProblem.from_case(self.case, self.equilibrium)
+        return problem.model(check_family(family))
 
     @property
     def stable(self) -> bool:
@@ -226,14 +242,38 @@ class StabilityResult:
         """``{"longitudinal": {...}, "lateral": {...}}``, as ``cablebody stability --json``."""
         return {"longitudinal": self.longitudinal.summary(), "lateral": self.lateral.summary()}
 
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
     def to_dataset(self):
         """Both families' roots as an :class:`xarray.Dataset` (units in attrs)."""
         from ..io.stability import roots_dataset
 
         return roots_dataset(self)
 
-    def plot(self, ax=None, **kwargs):
-        """Both families' roots in the complex plane (:func:`plotting.stability.plot_roots`)."""
-        from ..plotting.stability import plot_roots
+    def plot(self, ax=None, kind: str = "roots", **kwargs):
+        """Draw the result with :mod:`cablebody.plotting.stability`; writes nothing.
 
-        return plot_roots(self, ax=ax, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib Axes, pair of Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given.
+        kind : {"roots", "root_extraction"}
+            ``"roots"``: both families' roots in the complex plane
+            (:func:`~cablebody.plotting.stability.plot_roots`), returns an Axes;
+            ``"root_extraction"``: DeLaurier's ``Re F = 0`` / ``Im F = 0`` curves of each
+            family with the roots found
+            (:func:`~cablebody.plotting.stability.plot_root_extraction`), an array of two
+            Axes.
+        **kwargs
+            Passed to that function (e.g. ``title="case name"``).
+        """
+        from ..plotting import stability as plots
+
+        functions = {"roots": plots.plot_roots, "root_extraction": plots.plot_root_extraction}
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        return functions[kind](self, ax=ax, **kwargs)

@@ -1,8 +1,9 @@
 """The verb ``stability(case)``: all roots of both families in a region, verified.
 
 Problem -> solver -> result: the case (with its ``[stability]`` settings) is the problem;
-:func:`solve_family` finds one family's roots with the case's root finder (or, for the
-light-cable model, as the eigenvalues of its polynomial); :func:`stability` returns a
+:func:`solve_family` finds one family's roots: all at once when the model can give them
+(``CharacteristicModel.all_roots``: the light-cable polynomial), else with the case's root
+finder, given the problem's seeds if it ``needs_seeds``; :func:`stability` returns a
 :class:`~cablebody.stability.result.StabilityResult`.
 """
 
@@ -11,11 +12,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..case import Case
-from ..linear import LinearisationError
+from ..errors import NoAnswerError, NumericalError
 from ..statics.result import StaticsResult
 from ..verbs import apply_overrides, check_equilibrium
 from .errors import StabilityError
-from .light_cable import LightCableFamily
+from .families import FAMILIES
 from .problem import StabilityProblem
 from .result import FamilyRoots, StabilityResult, StabilityRoot
 from .roots import Region, Root, newton
@@ -67,12 +68,11 @@ def stability(
     check_equilibrium(case, equilibrium)
     problem = StabilityProblem.from_case(case, equilibrium)
     area = problem.region if region is None else region
-    families = {name: solve_family(problem, name, area, modes=modes) for name in FAMILY_NAMES}
+    families = {name: solve_family(problem, name, area, modes=modes) for name in FAMILIES}
     segments = 0 if problem.settings.model == "light-cable" else problem.segments
-    return StabilityResult(case, problem.equilibrium, segments=segments, **families)
-
-
-FAMILY_NAMES = ("longitudinal", "lateral")
+    return StabilityResult(
+        case, problem.equilibrium, segments=segments, problem=problem, **families
+    )
 
 
 def solve_family(
@@ -82,31 +82,39 @@ def solve_family(
     modes: bool = True,
     seeds=None,
 ) -> FamilyRoots:
-    """One family's roots in ``region`` (the problem's region by default)."""
+    """One family's roots in ``region`` (the problem's region by default).
+
+    ``seeds`` (approximate roots, 1/s) go to the root finder; by default the problem's
+    (:meth:`StabilityProblem.seeds`) when the finder ``needs_seeds``.
+
+    Raises
+    ------
+    StabilityError
+        If the search failed (a linearised cable without an answer, a root finder that
+        did not converge).
+    """
     region = problem.region if region is None else region
     model = problem.model(family)
-    if isinstance(model, LightCableFamily):
-        values = model.polynomial_roots()
+    values = model.all_roots()
+    if values is not None:
         values = values[region.contains(values)]
         roots = [Root(complex(v), 1, 0.0) for v in values]
-        found = dict(count=len(values), complete=True, evaluations=0, messages=())
+        search = {"count": len(values), "complete": True, "evaluations": 0, "messages": ()}
     else:
         finder = problem.root_finder()
-        if seeds is None and getattr(finder, "name", "") == "eigen":
-            from .discretised import discretised_eigenvalues
-
-            seeds = discretised_eigenvalues(problem, family, points=finder.discretisation_points)
+        if seeds is None and finder.needs_seeds:
+            seeds = problem.seeds(family)
         try:
             result = finder.find(model.log_value, region, seeds=seeds)
-        except (RuntimeError, LinearisationError) as error:
+        except (NoAnswerError, NumericalError) as error:
             raise StabilityError(f"{family} roots: {error}") from None
         roots = list(result.roots)
-        found = dict(
-            count=result.count,
-            complete=result.complete,
-            evaluations=result.evaluations,
-            messages=result.messages,
-        )
+        search = {
+            "count": result.count,
+            "complete": result.complete,
+            "evaluations": result.evaluations,
+            "messages": result.messages,
+        }
     roots = _one_of_each_pair(roots, region)
     span, speed = problem.body.span, problem.body.speed
     out = tuple(
@@ -122,7 +130,7 @@ def solve_family(
         )
         for r in roots
     )
-    return FamilyRoots(family, out, region, problem.settings.model, **found)
+    return FamilyRoots(family, out, region, problem.settings.model, **search)
 
 
 def _one_of_each_pair(roots: list[Root], region: Region) -> list[Root]:

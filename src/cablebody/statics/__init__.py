@@ -14,7 +14,9 @@ import math
 import numpy as np
 
 from ..case import Case, Configuration
+from ..errors import NotApplicableError, NumericalError
 from ..verbs import apply_overrides, callable_package
+from .catenary import solve_catenary
 from .checks import (
     LIQUID_DENSITY,
     AboveSurfaceWarning,
@@ -27,7 +29,10 @@ from .checks import (
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 from .profile import PiecewiseProfile
 from .result import Segments, StaticsResult
-from .shooting import Shot, solve_tethered, solve_towed, solve_two_point
+
+# The shooting solvers (scipy's integrators and root finders, a few tenths of a second to
+# import) are imported where used: a two-point line in still water needs only the closed
+# form.
 
 __all__ = [
     "LIQUID_DENSITY",
@@ -72,14 +77,14 @@ def statics(case: Case, **overrides) -> StaticsResult:
     case = apply_overrides(case, "statics", overrides)
     configuration = case.configuration
     if configuration is Configuration.TOWED:
-        shot = solve_towed(case, _tow_speed(case))
-        solver = "shooting"
-    elif configuration is Configuration.TETHERED:
-        shot = solve_tethered(case)
-        solver = "shooting"
-    else:
-        shot, solver = _two_point(case)
-    return _result(case, shot, solver)
+        from .shooting import solve_towed
+
+        return _result(case, solve_towed(case, _tow_speed(case)), "shooting")
+    if configuration is Configuration.TETHERED:
+        from .shooting import solve_tethered
+
+        return _result(case, solve_tethered(case), "shooting")
+    return _two_point(case)
 
 
 def _tow_speed(case: Case) -> float:
@@ -87,9 +92,7 @@ def _tow_speed(case: Case) -> float:
     return case.tow.initial_speed
 
 
-def _two_point(case: Case) -> tuple[Shot, str]:
-    from .catenary import solve_catenary
-
+def _two_point(case: Case) -> StaticsResult:
     fluid = case.fluid
     props = case.cable.properties(fluid.density, fluid.gravity)
     anchor, fairlead = case.ends.anchor, case.ends.fairlead
@@ -98,8 +101,8 @@ def _two_point(case: Case) -> tuple[Shot, str]:
     chord = math.hypot(span, height)
     if props.axial_stiffness is None and chord > case.cable.length:
         raise NoEquilibriumError(
-            f"the inextensible line ({case.cable.length:.6g} m) is shorter than the "
-            f"distance between its ends ({chord:.6g} m)"
+            f"the inextensible line ({case.cable.length:.12g} m) is shorter than the "
+            f"distance between its ends ({chord:.12g} m) by {chord - case.cable.length:.3g} m"
         )
     if case.seabed is not None and height <= 0:
         raise NoEquilibriumError(
@@ -113,48 +116,80 @@ def _two_point(case: Case) -> tuple[Shot, str]:
         compliance=props.compliance,
         seabed=case.seabed is not None,
         friction=case.seabed.friction if case.seabed is not None else 0.0,
+        # The closed form costs microseconds at any tolerance, and the shooting starts
+        # from it: solve it to round-off whatever [statics] rtol asks of the integration.
         rtol=min(case.statics.rtol, 1e-12),
     )
     method = case.statics.method
     if method == "catenary" or (method == "auto" and fluid.is_quiescent):
         if method == "catenary" and not fluid.is_quiescent:
-            raise StaticsError(
+            raise NotApplicableError(
                 "statics.method = 'catenary' ignores the current; use 'auto' or 'shooting'"
             )
-        mirror = fairlead[0] < anchor[0]
-        profile = PiecewiseProfile(
-            [(0.0, case.cable.length, catenary.profile)],
-            offset=(anchor[0], anchor[1]),
-            mirror=mirror,
-        )
-        shot = Shot(profile, catenary.length_on_seabed, catenary.iterations, catenary.residual)
-        return shot, "catenary"
-    return solve_two_point(case, first_guess=catenary), "shooting"
+        return _catenary_result(case, catenary, mirror=fairlead[0] < anchor[0])
+    from .shooting import solve_two_point
+
+    return _result(case, solve_two_point(case, first_guess=catenary), "shooting")
 
 
-def _result(case: Case, shot: Shot, solver: str) -> StaticsResult:
+def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
+    """The closed-form answer, checked on its extremes, with its samples left to be
+    computed when first read (the dense profile costs several times the solve)."""
+    x_anchor, z_anchor = case.ends.anchor
+    extremes = catenary.extremes()
+    if not np.isfinite(extremes).all():
+        raise NumericalError("the catenary came out non-finite (a solver defect: please report)")
+    s, z, tension = extremes
+    check_equilibrium(case, s, z + z_anchor, tension)
+    bottom, top = catenary.anchor_angle, catenary.fairlead_angle
+    x_top = x_anchor + catenary.span
+    if mirror:  # solved with the fairlead to the right of the anchor, reported as given
+        bottom = math.atan2(math.sin(bottom), -math.cos(bottom))
+        top = math.atan2(math.sin(top), -math.cos(top))
+        x_top = x_anchor - catenary.span
+    ends = np.array([
+        [x_anchor, x_top],
+        [z_anchor, z_anchor + catenary.height],
+        [catenary.anchor_tension, catenary.fairlead_tension],
+        [bottom, top],
+    ])
+    profile = PiecewiseProfile(
+        [(0.0, case.cable.length, catenary.profile)], offset=(x_anchor, z_anchor), mirror=mirror
+    )
+    return StaticsResult(
+        case=case,
+        length_on_seabed=catenary.length_on_seabed,
+        solver="catenary",
+        iterations=catenary.iterations,
+        residual=catenary.residual,
+        profile=profile,
+        ends=ends,
+    )
+
+
+def _result(case: Case, shot, solver: str) -> StaticsResult:
+    """The integrated answer (a shooting ``Shot``), checked on its samples."""
     s = np.linspace(0.0, case.cable.length, case.statics.points)
-    x, z, tension, angle = shot.profile(s)
-    if not (np.all(np.isfinite(tension)) and np.all(np.isfinite(x)) and np.all(np.isfinite(z))):
-        raise StaticsError("the solution has non-finite values (a solver defect: please report)")
+    samples = shot.profile(s)
+    if not np.all(np.isfinite(samples[:3])):
+        raise NumericalError("the solution has non-finite values (a solver defect: please report)")
+    _, z, tension, _ = samples
     check_equilibrium(case, s, z, tension)
     if np.min(tension) < 0:
         raise SlackCableError(
             f"the tension is negative at s = {s[np.argmin(tension)]:.6g} m: the cable "
-            "would be in compression"
+            "would be in compression",
+            arc_length=float(s[np.argmin(tension)]),
         )
     return StaticsResult(
         case=case,
-        arc_length=s,
-        x=x,
-        z=z,
-        tension=tension,
-        angle=angle,
         length_on_seabed=shot.length_on_seabed,
         solver=solver,
         iterations=shot.iterations,
         residual=shot.residual,
         profile=shot.profile,
+        ends=samples[:, [0, -1]],
+        samples=samples,
     )
 
 

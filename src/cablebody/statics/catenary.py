@@ -338,6 +338,39 @@ class CatenarySolution:
         phi = np.where(on_seabed, 0.0, phi_s)
         return np.vstack([x, sign * z, tension, sign * phi])
 
+    def extremes(self) -> np.ndarray:
+        """The points where the line's height or tension can be extreme, in closed form.
+
+        On a grounded part the height is the seabed's and the tension rises towards the
+        touchdown; on the suspended part ``T = hypot(H, V)`` with ``V`` linear in ``s``,
+        and the height is monotonic except through the vertex ``V = 0``. So the ends, the
+        touchdown point and the vertex (when the vertical tension changes sign along the
+        suspended part) hold every extreme of ``z`` and ``T``: the statics' checks read
+        them here instead of sampling a dense profile.
+
+        Returns
+        -------
+        ndarray, shape (3, m), m in 2..4
+            Rows: unstretched arc length from the anchor (m), height above the anchor
+            (m), effective tension (N).
+        """
+        H = self.horizontal_tension
+        grounded = self.length_on_seabed
+        points = [(0.0, 0.0, self.anchor_tension), (self.length, self.height,
+                                                     self.fairlead_tension)]
+        if grounded > 0.0:
+            points.append((grounded, 0.0, H))
+        if self.weight != 0.0 and H > 0.0:
+            sign = 1.0 if self.weight > 0.0 else -1.0
+            w = abs(self.weight)
+            v0 = sign * self.vertical_tension
+            suspended = self.length - grounded
+            if v0 < 0.0 < v0 + w * suspended:
+                ell = -v0 / w  # the vertex, where V = 0 (profile(): dz with v = 0)
+                dz = ell * v0 / (math.hypot(H, v0) + H) + 0.5 * self.compliance * ell * v0
+                points.append((grounded + ell, sign * dz, H))
+        return np.array(points).T
+
     def _straight_profile(self, s: np.ndarray) -> np.ndarray:
         fraction = s / self.length
         angle = math.atan2(self.height, self.span)

@@ -10,8 +10,9 @@ one kind without silencing the others:
 * :class:`SeabedWarning`: a two-point line passes below the ``[seabed]`` it rests on
   (the seabed is only modelled where the line touches down).
 * :class:`BelowAnchorWarning` (a :class:`SeabedWarning`): a two-point line with no
-  ``[seabed]`` hangs below its lower end. That is right for an anchor on a pile or a rock,
-  but an anchor on the seabed would have that chain buried: declare ``[seabed]``.
+  ``[seabed]`` hangs below its lower end, or a tether below its anchor. That is right
+  for an anchor on a pile or a rock, but an anchor on the seabed would have that chain
+  buried: declare ``[seabed]``.
 * :class:`LargeStrainWarning`: the strain ``T/EA`` exceeds :data:`LARGE_STRAIN`, where a
   linear-elastic ``EA`` no longer describes a real rope or chain.
 * :class:`CurrentTableWarning`: the cable reaches beyond the levels of its current table,
@@ -100,7 +101,7 @@ def _warn(message: str, category: type[Warning]) -> None:
 
 def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
     fluid = case.fluid
-    highest = float(np.max(z))
+    highest = float(z.max())
     margin = _TOLERANCE * case.cable.length
     if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + margin:
         _warn(
@@ -112,10 +113,13 @@ def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
 
 
 def _warn_if_below_the_seabed(case: Case, s: np.ndarray, z: np.ndarray) -> None:
+    if case.configuration is Configuration.TETHERED:
+        _warn_if_below_the_tether_anchor(case, s, z)
+        return
     if case.configuration is not Configuration.TWO_POINT:
         return
     (_, z_anchor), (_, z_fairlead) = case.ends.anchor, case.ends.fairlead
-    lowest = int(np.argmin(z))
+    lowest = int(z.argmin())
     margin = _TOLERANCE * case.cable.length
     if case.seabed is not None:  # the seabed is at the anchor's depth
         depth_below = z_anchor - float(z[lowest])
@@ -139,11 +143,25 @@ def _warn_if_below_the_seabed(case: Case, s: np.ndarray, z: np.ndarray) -> None:
         )
 
 
+def _warn_if_below_the_tether_anchor(case: Case, s: np.ndarray, z: np.ndarray) -> None:
+    z_anchor = case.tether.anchor[1]
+    lowest = int(z.argmin())
+    depth_below = z_anchor - float(z[lowest])
+    if depth_below > _TOLERANCE * case.cable.length:
+        _warn(
+            f"the tether hangs {depth_below:.3g} m below its anchor (z = {z_anchor:.6g} m), "
+            f"lowest at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: if the "
+            "anchor is on the ground or the seabed, that part of the line would lie in it "
+            "(the model has no ground contact for a tether)",
+            BelowAnchorWarning,
+        )
+
+
 def _warn_if_strain_is_large(case: Case, s: np.ndarray, tension: np.ndarray) -> None:
     stiffness = case.cable.axial_stiffness
     if stiffness is None:
         return
-    largest = int(np.argmax(tension))
+    largest = int(tension.argmax())
     strain = float(tension[largest]) / stiffness
     if strain > LARGE_STRAIN:
         _warn(
@@ -163,8 +181,8 @@ def _warn_if_beyond_the_current_table(case: Case, z: np.ndarray) -> None:
     margin = _TOLERANCE * case.cable.length
     by_depth = current.depth is not None
     ends = (
-        (float(np.min(z)), levels[0], "below", "last depth" if by_depth else "lowest level"),
-        (float(np.max(z)), levels[-1], "above", "first depth" if by_depth else "highest level"),
+        (float(z.min()), levels[0], "below", "last depth" if by_depth else "lowest level"),
+        (float(z.max()), levels[-1], "above", "first depth" if by_depth else "highest level"),
     )
     for reached, level, side, name in ends:
         outside = reached < level - margin if side == "below" else reached > level + margin

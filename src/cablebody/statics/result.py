@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
-from .._frozen import freeze_arrays
+from .._frozen import freeze_arrays, read_only
 from ..case import Case, Configuration
 
 __all__ = ["Segments", "StaticsResult"]
@@ -63,11 +64,14 @@ class StaticsResult:
     tethered body or fairlead); ``angle`` is that of the tangent, pointing from bottom to top,
     from the +x axis; ``tension`` is the effective tension (docs/theory/statics.md section 3).
 
+    The end values are part of the answer; the samples along the cable (``arc_length``,
+    ``x``, ``z``, ``tension``, ``angle``) are computed from the dense ``profile`` the first
+    time one is read, unless the solver already has them (the closed-form catenary does
+    not need them to check its answer, and they cost several times its solve).
+
     Attributes
     ----------
     case : Case
-    arc_length, x, z, tension, angle : ndarray, shape (n,)
-        Samples along the cable, m, m, m, N, rad.
     length_on_seabed : float
         Length of line resting on the seabed, m (0 unless the case has a seabed).
     solver : str
@@ -76,22 +80,69 @@ class StaticsResult:
         Iterations of the end-condition solve.
     residual : float
         Final end-condition mismatch, m (0 when no iteration was needed).
+    profile : callable
+        ``profile(s)`` -> ``(x, z, tension, angle)`` at arc lengths ``s`` (m from the
+        bottom), shape ``(4, len(s))``.
+    ends : ndarray, shape (4, 2)
+        ``(x, z, tension, angle)`` at the bottom (column 0) and top (column 1) ends.
+    samples : ndarray, shape (4, n), optional
+        ``profile(arc_length)``, when the solver has it.
+    arc_length, x, z, tension, angle : ndarray, shape (n,)
+        Samples along the cable at ``case.statics.points`` equally spaced arc lengths,
+        m, m, m, N, rad (read-only).
     """
 
     case: Case
-    arc_length: np.ndarray
-    x: np.ndarray
-    z: np.ndarray
-    tension: np.ndarray
-    angle: np.ndarray
     length_on_seabed: float
     solver: str
     iterations: int
     residual: float
     profile: Profile = field(repr=False, compare=False)
+    ends: np.ndarray = field(repr=False)
+    samples: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
-        freeze_arrays(self)
+        # The two array fields, frozen by name (freeze_arrays' loop over the fields costs
+        # as much as a closed-form catenary solve).
+        object.__setattr__(self, "ends", read_only(np.asarray(self.ends, float)))
+        if self.samples is not None:
+            object.__setattr__(self, "samples", read_only(np.asarray(self.samples, float)))
+
+    # ----------------------------------------------------------------- samples
+    @cached_property
+    def arc_length(self) -> np.ndarray:
+        """Arc lengths of the samples from the bottom end, m, shape (n,)."""
+        if self.samples is not None:
+            count = self.samples.shape[1]
+        else:
+            count = self.case.statics.points
+        return read_only(np.linspace(0.0, self.case.cable.length, count))
+
+    @cached_property
+    def _sampled(self) -> np.ndarray:
+        if self.samples is not None:
+            return self.samples
+        return read_only(np.asarray(self.profile(self.arc_length), float))
+
+    @property
+    def x(self) -> np.ndarray:
+        """Horizontal position of the samples, m, shape (n,)."""
+        return self._sampled[0]
+
+    @property
+    def z(self) -> np.ndarray:
+        """Height of the samples, m (up), shape (n,)."""
+        return self._sampled[1]
+
+    @property
+    def tension(self) -> np.ndarray:
+        """Effective tension at the samples, N, shape (n,)."""
+        return self._sampled[2]
+
+    @property
+    def angle(self) -> np.ndarray:
+        """Tangent angle at the samples from +x, rad, shape (n,)."""
+        return self._sampled[3]
 
     # ----------------------------------------------------------------- end values
     @property
@@ -101,22 +152,22 @@ class StaticsResult:
     @property
     def top_tension(self) -> float:
         """Tension at the top end (towing point, tethered body or fairlead), N."""
-        return float(self.tension[-1])
+        return float(self.ends[2, 1])
 
     @property
     def top_angle(self) -> float:
         """Angle of the tangent at the top end from the horizontal, rad."""
-        return float(self.angle[-1])
+        return float(self.ends[3, 1])
 
     @property
     def bottom_tension(self) -> float:
         """Tension at the bottom end (free end, towed body or anchor), N."""
-        return float(self.tension[0])
+        return float(self.ends[2, 0])
 
     @property
     def bottom_angle(self) -> float:
         """Angle of the tangent at the bottom end from the horizontal, rad."""
-        return float(self.angle[0])
+        return float(self.ends[3, 0])
 
     @property
     def top_force(self) -> np.ndarray:
@@ -133,12 +184,12 @@ class StaticsResult:
     @property
     def layback(self) -> float:
         """Horizontal distance from the bottom end to the top end, ``x_top - x_bottom``, m."""
-        return float(self.x[-1] - self.x[0])
+        return float(self.ends[0, 1] - self.ends[0, 0])
 
     @property
     def depth(self) -> float:
         """Height of the top end above the bottom end, ``z_top - z_bottom``, m."""
-        return float(self.z[-1] - self.z[0])
+        return float(self.ends[1, 1] - self.ends[1, 0])
 
     @property
     def wall_tension(self) -> np.ndarray:
@@ -190,14 +241,42 @@ class StaticsResult:
             out["length_on_seabed"] = self.length_on_seabed
         return out
 
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
     def to_dataset(self):
         """The result as an :class:`xarray.Dataset` over arc length, units in attrs."""
         from ..io.statics import statics_dataset
 
         return statics_dataset(self)
 
-    def plot(self, ax=None, **kwargs):
-        """Cable shape coloured by tension (see :func:`cablebody.plotting.statics.plot_shape`)."""
-        from ..plotting.statics import plot_shape
+    def plot(self, ax=None, kind: str = "shape", **kwargs):
+        """Draw the result with :mod:`cablebody.plotting.statics`; writes nothing.
 
-        return plot_shape(self, ax=ax, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib Axes, sequence of Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given.
+        kind : {"shape", "tension", "overview"}
+            ``"shape"``: the cable coloured by tension
+            (:func:`~cablebody.plotting.statics.plot_shape`), returns an Axes;
+            ``"tension"``: tension and angle along the cable
+            (:func:`~cablebody.plotting.statics.plot_tension`), returns an array of two
+            Axes; ``"overview"``: both (:func:`~cablebody.plotting.statics.plot_statics`),
+            an array of three Axes.
+        **kwargs
+            Passed to that function (e.g. ``title="case name"``).
+        """
+        from ..plotting import statics as plots
+
+        functions = {
+            "shape": plots.plot_shape,
+            "tension": plots.plot_tension,
+            "overview": plots.plot_statics,
+        }
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        return functions[kind](self, ax=ax, **kwargs)

@@ -152,6 +152,14 @@ def _free_end_start(eqs: CableEquations, z: float, length: float):
             f"{f_n:.6g} N/m, stream {float(eqs.stream(z)):.6g} m/s): the input is beyond "
             "floating-point range"
         )
+    if tension_rate <= 0 and f_t <= 0:
+        # w' sin(phi_c) - f_t > 0 whenever phi_c is in (0, pi): a rate <= 0 without a
+        # tangential drag means phi_c rounded to 0 or pi, not a slack cable.
+        raise NumericalError(
+            f"the free end's critical angle ({phi_c:.3g} rad) is below floating-point "
+            f"resolution: the stream ({float(eqs.stream(z)):.6g} m/s) is too strong for the "
+            f"cable's weight ({eqs.weight:.6g} N/m) to be resolved"
+        )
     if tension_rate <= 0:
         raise SlackCableError(
             "the tension would fall going up from the free end: the stream pushes the "

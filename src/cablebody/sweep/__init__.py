@@ -2,17 +2,16 @@
 
 :func:`sweep` changes the case at each point (any field by its dotted path, units
 allowed), runs an analysis (:data:`ANALYSES`: statics, stability, frequency, transient),
-reads the chosen outputs and returns an :class:`xarray.Dataset` with one dimension per
-parameter. The points run on an executor (:data:`EXECUTORS`: serial, local processes,
-Dask), are checkpointed one file each as they arrive, and a failed point is NaN with its
-message. Guide: docs/sweep.md.
+reads the chosen outputs and returns a :class:`SweepResult`: an :class:`xarray.Dataset`
+with one dimension per parameter (built in :mod:`cablebody.io.sweep`). The points run on
+an executor (:data:`EXECUTORS`: serial, local processes, Dask), are checkpointed one file
+each as they arrive, and a failed point is NaN with its message. Guide: docs/sweep.md.
 """
 
 from __future__ import annotations
 
 from ..verbs import callable_package
 from .checkpoint import Checkpoint, PointRecord
-from .dataset import failures, sweep_dataset
 from .executors import (
     EXECUTORS,
     DaskExecutor,
@@ -23,6 +22,7 @@ from .executors import (
 )
 from .grid import SweepGrid
 from .outputs import ANALYSES, Analysis, Output, analysis_named
+from .result import SweepResult, failures
 from .run import prepare, sweep
 
 __all__ = [
@@ -37,12 +37,12 @@ __all__ = [
     "ProcessExecutor",
     "SerialExecutor",
     "SweepGrid",
+    "SweepResult",
     "analysis_named",
     "failures",
     "make_executor",
     "prepare",
     "sweep",
-    "sweep_dataset",
 ]
 
 callable_package(__name__, sweep)  # cb.sweep(...) is the verb; the package stays importable

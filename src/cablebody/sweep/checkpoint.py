@@ -5,13 +5,18 @@ outputs) and ``points/<index>.json`` for each point done. A file is written unde
 temporary name and renamed, so a killed process leaves either the whole record or none;
 a point is never recorded twice. Resuming reads the records back and computes only the
 missing points. Floats round-trip exactly through JSON (``repr``), NaN included.
+
+The folder is made when the first point arrives, not when the sweep starts: a sweep that
+fails before computing anything (a scheduler out of reach, an interrupt) leaves no empty
+checkpoint behind. Whether it can be made is checked at the start.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
+import tempfile
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..case import CaseError
@@ -57,18 +62,21 @@ class Checkpoint:
     """
 
     folder: Path
+    _manifest: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def _points(self) -> Path:
         return self.folder / "points"
 
     def open(self, manifest: dict, resume: bool) -> dict[int, PointRecord]:
-        """Create the folder, or check it belongs to this sweep; the records already there.
+        """Check the folder belongs to this sweep, or can be made; the records already
+        there. A new folder is made by the first :meth:`write`.
 
         Raises
         ------
         CaseError
-            The folder holds another sweep, or holds points and ``resume`` is False.
+            The folder holds another sweep, holds points and ``resume`` is False, or
+            cannot be made.
         """
         path = self.folder / "sweep.json"
         if path.exists():
@@ -88,8 +96,9 @@ class Checkpoint:
                     "(resume=True) to complete the sweep, or remove the folder"
                 )
             return done
-        self._points.mkdir(parents=True, exist_ok=True)
-        _atomic_write(path, json.dumps(manifest))
+        _check_can_make(self.folder)
+        self._manifest.clear()
+        self._manifest.update(manifest)
         return {}
 
     def records(self) -> dict[int, PointRecord]:
@@ -103,8 +112,36 @@ class Checkpoint:
         return out
 
     def write(self, record: PointRecord) -> None:
-        """Record one point (atomically)."""
+        """Record one point (atomically); the first one makes the folder."""
+        if self._manifest or not self._points.is_dir():
+            try:
+                self._points.mkdir(parents=True, exist_ok=True)
+            except OSError as error:
+                raise CaseError(f"{self.folder}: cannot make the checkpoint folder "
+                                f"({error.strerror or error})") from None
+        if self._manifest:
+            _atomic_write(self.folder / "sweep.json", json.dumps(self._manifest))
+            self._manifest.clear()
         _atomic_write(self._points / f"{record.index}.json", record.to_json())
+
+
+def _check_can_make(folder: Path) -> None:
+    """CaseError unless ``folder`` exists as a writable folder or can be made (the nearest
+    existing parent is a writable folder; tried for real, as root passes ``os.access``)."""
+    parent = folder
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    reason = None
+    if not parent.is_dir():
+        reason = f"{parent} is not a folder"
+    else:
+        try:
+            with tempfile.TemporaryFile(dir=parent):
+                pass
+        except OSError as error:
+            reason = f"cannot create files in {parent}: {error.strerror or error}"
+    if reason is not None:
+        raise CaseError(f"{folder}: cannot make the checkpoint folder ({reason})")
 
 
 def _atomic_write(path: Path, text: str) -> None:

@@ -14,14 +14,24 @@ progress, the Dataset) stays in :func:`cablebody.sweep.sweep`; an executor only 
   worker on the others.
 
 :data:`EXECUTORS` maps the names ``"serial"``, ``"processes"`` and ``"dask"`` to them.
+
+Worker processes started by ``spawn`` or ``forkserver`` (Dask's LocalCluster always; local
+processes on macOS, Windows and Python >= 3.14) re-import the script that started the sweep.
+A script without an ``if __name__ == "__main__":`` guard would then run the sweep again in
+every worker (Dask: ``RuntimeError: Nanny failed to start`` and a page of tracebacks). The
+executors check for it before starting a process, and say how to fix it in one line.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import re
+import sys
 from collections.abc import Callable, Hashable, Iterator, Mapping
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from pathlib import Path
 from typing import Any
 
 from ..case import CaseError
@@ -32,6 +42,7 @@ __all__ = [
     "Executor",
     "ProcessExecutor",
     "SerialExecutor",
+    "check_main_module",
     "make_executor",
 ]
 
@@ -101,13 +112,23 @@ class ProcessExecutor(Executor):
         self.restarts = int(restarts)
 
     def _results(self, function, tasks):
+        check_main_module(self.name, multiprocessing.get_start_method())
         waiting = dict(tasks)
-        broken = 0
+        broken = fruitless = 0
         while waiting:
+            before = len(waiting)
             try:
                 yield from self._pool_results(function, waiting)
             except BrokenProcessPool:
                 broken += 1
+                fruitless = fruitless + 1 if len(waiting) == before else 0
+                if fruitless >= 2:  # the workers die before any answer: not a lost worker
+                    raise CaseError(
+                        "processes: the worker processes died twice before returning any "
+                        "point (killed at start, e.g. out of memory, or a script that starts "
+                        f"the sweep outside its `if __name__ == \"__main__\":` block); "
+                        f"{_GUARD_ADVICE}"
+                    ) from None
                 if broken > self.restarts:
                     raise
                 continue
@@ -159,10 +180,21 @@ class DaskExecutor(Executor):
         distributed = _import_distributed()
         cluster = None
         if self.address is None:
-            cluster = distributed.LocalCluster(
-                n_workers=self.workers, threads_per_worker=1, processes=True,
-                dashboard_address=None,
+            import dask
+
+            check_main_module(
+                self.name, dask.config.get("distributed.worker.multiprocessing-method", "spawn")
             )
+            try:
+                cluster = distributed.LocalCluster(
+                    n_workers=self.workers, threads_per_worker=1, processes=True,
+                    dashboard_address=None,
+                )
+            except RuntimeError as error:  # "Nanny failed to start", a worker died at start
+                raise CaseError(
+                    f"dask: the LocalCluster's workers did not start ({error}); in a script, "
+                    f"{_GUARD_ADVICE}"
+                ) from None
         try:
             client_target = cluster if cluster is not None else self.address
             try:
@@ -187,6 +219,56 @@ class DaskExecutor(Executor):
     def __repr__(self) -> str:
         where = self.address or f"LocalCluster of {self.workers} processes"
         return f"DaskExecutor({where})"
+
+
+_GUARD = re.compile(r"""__name__\s*==\s*['"]__main__['"]|['"]__main__['"]\s*==\s*__name__""")
+_GUARD_ADVICE = 'put the calls under `if __name__ == "__main__":`, or use executor="serial"'
+
+
+def check_main_module(executor: str, start_method: str | None) -> None:
+    """Refuse to start worker processes that would run the calling script again.
+
+    With ``spawn`` or ``forkserver``, each worker imports the ``__main__`` module anew. Two
+    ways that goes wrong are caught here, before any process starts:
+
+    * in the parent: the main script (a file) has no ``if __name__ == "__main__":`` guard,
+      so its top level, sweep included, would run in every worker: a :class:`CaseError`
+      (an :class:`~cablebody.errors.InputError`) says so in one line;
+    * in a worker that is still importing the main module (the sweep call was outside the
+      guard): the worker ends at once with that one line on stderr instead of starting a
+      pool of its own (the parent then reports that its workers did not start).
+
+    Parameters
+    ----------
+    executor : str
+        Its name, for the message.
+    start_method : str or None
+        The multiprocessing start method of the workers; ``"fork"`` re-imports nothing.
+    """
+    if start_method == "fork":
+        return
+    main = sys.modules.get("__main__")
+    path = getattr(main, "__file__", None)
+    if getattr(multiprocessing.current_process(), "_inheriting", False):
+        # A spawned worker re-importing the script: it cannot start processes (Python
+        # would raise "bootstrapping phase" RuntimeError); stop it with one line.
+        raise SystemExit(
+            f"error: {path or 'the script'} starts a sweep (executor {executor!r}) outside "
+            "its `if __name__ == \"__main__\":` block, so each worker process, which "
+            f"re-imports it, would start the sweep again; {_GUARD_ADVICE}"
+        )
+    if path is None or not str(path).endswith(".py"):
+        return  # interactive, python -c, a notebook: nothing is re-imported
+    try:
+        source = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return
+    if not _GUARD.search(source):
+        raise CaseError(
+            f"executor {executor!r}: {path} has no `if __name__ == \"__main__\":` block, so "
+            "each worker process, which re-imports it, would run the sweep again; "
+            f"{_GUARD_ADVICE}"
+        )
 
 
 def _import_distributed():

@@ -1,26 +1,26 @@
 """Sweep files: a TOML file naming the case, the parameters, the analysis and the outputs.
 
-```toml
-case = "hopland_HA_0.566.toml"      # relative to this file
-analysis = "statics"                # statics | stability | frequency | transient
-outputs = ["top_tension", "layback"]
-executor = "processes"              # processes (default) | serial | dask
-# workers = 2                       # default: every core
-# dask = "tcp://host:8786"          # an existing scheduler (executor dask)
-# out = "sweep.nc"                  # default: next to this file, <name>.nc
-# checkpoint = "sweep.points"       # default: <out without .nc>.points
+.. code-block:: toml
 
-[parameters]                        # the full grid: one dimension per path
-"cable.length" = ["200 m", "300 m", "400 m"]
-"tow.speed" = ["0.5 m/s", "1 m/s"]
+    case = "hopland_HA_0.566.toml"      # relative to this file
+    analysis = "statics"                # statics | stability | frequency | transient
+    outputs = ["top_tension", "layback"]
+    executor = "processes"              # processes (default) | serial | dask
+    # workers = 2                       # default: every core
+    # dask = "tcp://host:8786"          # an existing scheduler (executor dask)
+    # out = "sweep.nc"                  # default: next to this file, <name>.nc
+    # checkpoint = "sweep.points"       # default: <out without .nc>.points
 
-# or an explicit list of points instead of [parameters]:
-# [[points]]
-# "cable.length" = "200 m"
-# "tow.speed" = "0.5 m/s"
+    [parameters]                        # the full grid: one dimension per path
+    "cable.length" = ["200 m", "300 m", "400 m"]
+    "tow.speed" = ["0.5 m/s", "1 m/s"]
 
-[options]                           # for the analysis, e.g. frequency = "0.84 rad/s"
-```
+    # or an explicit list of points instead of [parameters]:
+    # [[points]]
+    # "cable.length" = "200 m"
+    # "tow.speed" = "0.5 m/s"
+
+    [options]                           # for the analysis, e.g. frequency = "0.84 rad/s"
 """
 
 from __future__ import annotations

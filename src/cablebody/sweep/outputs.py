@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..case import CaseError
+from ..errors import NoAnswerError, NumericalError
+from ..settings.frequency import angular_frequency  # the one parser of a frequency
 
 __all__ = ["ANALYSES", "Analysis", "Output", "analysis_named", "angular_frequency"]
 
@@ -53,7 +55,7 @@ class Analysis:
     name: str
     run: Callable[[Any, Mapping[str, Any]], Any]
     outputs: Mapping[str, Output]
-    failures: tuple[type[BaseException], ...] = field(default=(ArithmeticError, ValueError))
+    failures: tuple[type[BaseException], ...] = field(default=(NoAnswerError, NumericalError))
 
     def check_outputs(self, names) -> tuple[str, ...]:
         """The names, checked against :attr:`outputs` (CaseError on an unknown one)."""
@@ -166,26 +168,6 @@ def _run_frequency(case, options):
     return frequency(case, omega=[angular_frequency(omega)])
 
 
-def angular_frequency(value) -> float:
-    """``"0.84 rad/s"``, ``"0.1 Hz"``, ``"10 s"`` (a period) or a number (rad/s) as rad/s."""
-    from ..units import registry
-
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value)
-    text = str(value)
-    try:
-        quantity = registry().Quantity(text.strip())
-    except Exception:
-        raise CaseError(f"frequency: expected rad/s, Hz or a period in s, got {text!r}") from None
-    if quantity.check("[time]"):
-        return 2 * math.pi / float(quantity.to("s").magnitude)
-    if quantity.check("1/[time]"):
-        unit = str(quantity.units)
-        magnitude = float(quantity.to("1/s").magnitude)
-        return 2 * math.pi * magnitude if "hertz" in unit else magnitude
-    raise CaseError(f"frequency: expected rad/s, Hz or a period in s, got {text!r}")
-
-
 _COMPONENTS = {"dX_dxdot": (0, 0), "dX_dzdot": (0, 1), "dZ_dxdot": (1, 0), "dZ_dzdot": (1, 1)}
 
 
@@ -227,13 +209,10 @@ _TRANSIENT = {
 
 
 def _failures():
-    from ..linear.errors import LinearisationError
-    from ..stability.errors import StabilityError
-    from ..statics.errors import StaticsError
-    from ..transient.errors import TransientError
-
-    return (CaseError, StaticsError, StabilityError, LinearisationError, TransientError,
-            ArithmeticError, ValueError)
+    # A failed point is an answer: the physics has none there (NoAnswerError: statics,
+    # stability, linearisation, transient) or a solver gave up (NumericalError). Bad input
+    # (InputError) and defects (a bare ValueError, IndexError, ...) rise.
+    return (NoAnswerError, NumericalError)
 
 
 def _table() -> dict[str, Analysis]:

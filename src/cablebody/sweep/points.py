@@ -2,8 +2,11 @@
 
 :func:`compute_points` is what an executor runs, in whatever process: a pure function of
 its task (the case, the analysis, the outputs, the points), so the same point gives the
-same bits on every executor. A failure the analysis can meet (no equilibrium, slack
-cable, non-converged roots) is caught and recorded; anything else is a defect and rises.
+same bits on every executor. A failure the analysis can meet (the ``failures`` of the
+:class:`~cablebody.sweep.outputs.Analysis`: a :class:`~cablebody.errors.NoAnswerError` such
+as no equilibrium, a slack cable or unverified roots, or a
+:class:`~cablebody.errors.NumericalError`) is caught and recorded as NaN with its message;
+bad input (:class:`~cablebody.errors.InputError`) and defects rise.
 """
 
 from __future__ import annotations

@@ -10,11 +10,11 @@ from typing import Any
 
 from ..case import Case
 from .checkpoint import Checkpoint, PointRecord
-from .dataset import failures, sweep_dataset
 from .executors import Executor, make_executor
 from .grid import SweepGrid
 from .outputs import Analysis, analysis_named
 from .points import PointTask, compute_points
+from .result import SweepResult, failures
 
 __all__ = ["prepare", "sweep"]
 
@@ -56,7 +56,7 @@ def sweep(
     resume: bool = False,
     progress: bool = True,
     chunk: int | None = None,
-):
+) -> SweepResult:
     """Run one analysis at every point of a grid (or list) of case parameters.
 
     Parameters
@@ -92,9 +92,10 @@ def sweep(
 
     Returns
     -------
-    xarray.Dataset
-        One variable per output (units in attrs), ``error`` (one line per failed point,
-        ``""`` elsewhere), coordinates in SI.
+    SweepResult
+        Its Dataset (``result.dataset``, ``result["top_tension"]``): one variable per
+        output (units in attrs), NaN at a failed point, ``error`` (one line per failed
+        point, ``""`` elsewhere), coordinates in SI.
 
     Raises
     ------
@@ -138,10 +139,12 @@ def sweep(
     finally:
         if bar is not None:
             bar.close()
+    from ..io.sweep import sweep_dataset
+
     dataset = sweep_dataset(case, grid, chosen, names, records, options)
     if progress:
         _print_failures(dataset)
-    return dataset
+    return SweepResult(dataset, chosen.name, grid.parameters, names)
 
 
 def _bar(total: int, initial: int, description: str, show: bool):

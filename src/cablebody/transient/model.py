@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from ..errors import NotApplicableError
 from ..speed_profiles import SpeedProfile
 from .errors import TransientError
 from .tridiagonal import solve_link_tensions
@@ -111,7 +112,9 @@ class LinkedElementModel:
     def from_case(cls, case: Case, elements: int) -> LinkedElementModel:
         """Discretise a towed case's cable into ``elements`` equal links."""
         if case.tow is None:
-            raise ValueError("the transient is for towed cases: the case needs a [tow] section")
+            raise NotApplicableError(
+                "the transient is for towed cases: the case needs a [tow] section"
+            )
         fluid, body = case.fluid, case.body
         props = case.cable.properties(fluid.density, fluid.gravity)
         n = int(elements)

@@ -182,32 +182,47 @@ class TransientResult:
         }
 
     # ----------------------------------------------------------------- output
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
     def to_dataset(self) -> xr.Dataset:
         """The histories as an :class:`xarray.Dataset` over time, node and element."""
         from ..io.transient import transient_dataset
 
         return transient_dataset(self)
 
-    def plot_top_tension(self, ax=None, **kwargs):
-        """Top tension against time (:func:`cablebody.plotting.transient.plot_top_tension`)."""
-        from ..plotting.transient import plot_top_tension
+    def plot(self, ax=None, kind: str = "overview", **kwargs):
+        """Draw the run with :mod:`cablebody.plotting.transient`; writes nothing.
 
-        return plot_top_tension(self, ax=ax, **kwargs)
+        Parameters
+        ----------
+        ax : matplotlib Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given. The overview needs a Figure:
+            given a single Axes, it draws the top tension there (``kind="top_tension"``).
+        kind : {"overview", "top_tension", "angles", "snapshots"}
+            ``"overview"``: the three panels on one figure
+            (:func:`~cablebody.plotting.transient.plot_transient`), returns an array of
+            three Axes; the others one Axes each: top tension and tow speed against time
+            (:func:`~cablebody.plotting.transient.plot_top_tension`), element angles
+            (:func:`~cablebody.plotting.transient.plot_angles`), cable shapes at chosen
+            times (:func:`~cablebody.plotting.transient.plot_snapshots`, ``times=``).
+        **kwargs
+            Passed to that function (e.g. ``title="case name"``, ``times=[0, 200]``).
+        """
+        from ..plotting import transient as plots
 
-    def plot_angles(self, ax=None, **kwargs):
-        """Element angles against time (:func:`cablebody.plotting.transient.plot_angles`)."""
-        from ..plotting.transient import plot_angles
-
-        return plot_angles(self, ax=ax, **kwargs)
-
-    def plot_snapshots(self, ax=None, **kwargs):
-        """Cable shapes at chosen times (:func:`cablebody.plotting.transient.plot_snapshots`)."""
-        from ..plotting.transient import plot_snapshots
-
-        return plot_snapshots(self, ax=ax, **kwargs)
-
-    def plot(self, **kwargs):
-        """All three on one figure (:func:`cablebody.plotting.transient.transient_figure`)."""
-        from ..plotting.transient import transient_figure
-
-        return transient_figure(self, **kwargs)
+        functions = {
+            "overview": plots.plot_transient,
+            "top_tension": plots.plot_top_tension,
+            "angles": plots.plot_angles,
+            "snapshots": plots.plot_snapshots,
+        }
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        if kind == "overview" and hasattr(ax, "plot"):  # one Axes: the one-panel history
+            kind = "top_tension"
+            kwargs.pop("times", None)
+        return functions[kind](self, ax=ax, **kwargs)

@@ -1,9 +1,10 @@
 """``transient(case)``: integrate the linked-element cable through the ship's manoeuvre.
 
-The *solver* of the transient: build the model (:mod:`.model`), start from its exact steady
-tow at the initial speed (:mod:`.equilibrium`), integrate with ``scipy.integrate.solve_ivp``
-(error control, dense output at the requested times), restarting at the speed profile's
-kinks, watch the tension for slack, and hand back a :class:`TransientResult`.
+The *solver* of the transient: build the model (:mod:`~cablebody.transient.model`), start
+from its exact steady tow at the initial speed (:mod:`.equilibrium`), integrate with
+``scipy.integrate.solve_ivp`` (error control, dense output at the requested times),
+restarting at the speed profile's kinks, watch the tension for slack, and hand back a
+:class:`TransientResult`.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from ..errors import InputError
 from ..settings.simulation import SimulationSettings
 from ..verbs import apply_overrides, check_equilibrium
 from .equilibrium import discrete_equilibrium, statics_seed
@@ -98,12 +100,12 @@ def _initial_state(
         return np.concatenate([equilibrium.angle, np.zeros(n)])
     angles, rates = (np.asarray(part, float) for part in initial_state)
     if angles.shape != (n,) or rates.shape != (n,):
-        raise ValueError(
+        raise InputError(
             f"initial_state: expected (angles, rates) of shape ({n},) each (elements from the "
             f"free end up), got {angles.shape} and {rates.shape}"
         )
     if not (np.all(np.isfinite(angles)) and np.all(np.isfinite(rates))):
-        raise ValueError("initial_state: the angles and rates must be finite")
+        raise InputError("initial_state: the angles and rates must be finite")
     return np.concatenate([angles[::-1], rates[::-1]])
 
 

@@ -24,13 +24,33 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import LogFunction, Region, Root, RootFinder, _wrap, newton, residual
+from ...errors import NumericalError
+from .base import (
+    SEARCH_MARGIN,
+    LogFunction,
+    Region,
+    Root,
+    RootFinder,
+    newton,
+    residual,
+    wrap_phase,
+)
+from .contour import ContourSampler, Unresolved, closed, group, reversed_side, winding
 
 __all__ = ["ArgumentPrinciple"]
 
+#: Growths of the outer contour (fractions of the region's width and height, beyond the
+#: finder's margin) tried in turn when a root lies on it: each moves every edge by a
+#: different amount, none a multiple of another, so that a root stopping one contour is
+#: not met by the next; at most 6 %, since the roots found outside the region are dropped.
+_CONTOUR_GROWTHS = (0.0, 0.011, 0.029, 0.061)
 
-class _Unresolved(Exception):
-    """An edge passes (numerically) through a root."""
+#: Where a rectangle is cut across its longer side, tried in turn until neither half has
+#: a root on the cut: the middle first (balanced halves), then on alternate sides of it
+#: about 1/26, 2/26 and 3/26 of the side away (four digits, not simple fractions). The
+#: middle of the region is often a line where roots lie (the imaginary axis, for the
+#: default region symmetric about it, carries the neutral roots and ``lambda = 0``).
+_CUT_FRACTIONS = (0.5, 0.4617, 0.5383, 0.4231, 0.5769, 0.3846)
 
 
 class ArgumentPrinciple(RootFinder):
@@ -57,7 +77,7 @@ class ArgumentPrinciple(RootFinder):
     def __init__(
         self,
         tolerance: float = 1e-12,
-        margin: float = 0.0173,
+        margin: float = SEARCH_MARGIN,
         max_step: float = np.pi / 5,
         max_log_step: float = 1.5,
         max_cluster: int = 3,
@@ -65,37 +85,67 @@ class ArgumentPrinciple(RootFinder):
         min_box: float = 1e-9,
     ):
         super().__init__(tolerance, margin)
-        self.max_step = float(max_step)
-        self.max_log_step = float(max_log_step)
+        self.sampler = ContourSampler(float(max_step), float(max_log_step), int(points))
         self.max_cluster = int(max_cluster)
-        self.points = int(points)
         self.min_box = float(min_box)
+
+    @property
+    def max_step(self) -> float:
+        return self.sampler.max_step
+
+    @property
+    def max_log_step(self) -> float:
+        return self.sampler.max_log_step
+
+    @property
+    def points(self) -> int:
+        return self.sampler.points
 
     # ------------------------------------------------------------------ the search
     def _search(self, function: LogFunction, region: Region, seeds):
+        return self.roots_inside(function, region)
+
+    def roots_inside(
+        self, function: LogFunction, region: Region
+    ) -> tuple[list[Root], int, bool, list[str]]:
+        """Every root inside the contour of ``region`` by subdivision: what :meth:`find`
+        searches once it has grown the region by the margin (and what a finder that falls
+        back on this one calls).
+
+        Returns
+        -------
+        roots, count, complete, messages
+            As :meth:`RootFinder._search`.
+
+        Raises
+        ------
+        NumericalError
+            If a root lies on the contour however it is moved, or a rectangle cannot be
+            cut cleanly.
+        """
         messages: list[str] = []
         outer = None
         scale = region.size
-        for attempt, grow in enumerate((0.0, 0.011, 0.029, 0.061)):
+        for attempt, grow in enumerate(_CONTOUR_GROWTHS):
             box = region.expanded(grow) if grow else region
             try:
-                outer = (box, self._sides(function, box, scale))
+                outer = (box, self.sampler.sides(function, box, scale))
                 break
-            except _Unresolved:
-                if attempt == 3:
-                    raise RuntimeError(
+            except Unresolved:
+                if attempt == len(_CONTOUR_GROWTHS) - 1:
+                    raise NumericalError(
                         "a root lies on the boundary of the search region and moving the "
                         "boundary did not help; choose another region"
                     ) from None
         box, sides = outer
-        total = self._winding(_closed(sides)[1])
+        total = winding(closed(sides)[1])
         roots: list[Root] = []
         pending = [(box, sides, total)]
         while pending:
             box, sides, count = pending.pop()
             if count == 0:
                 continue
-            points, values = _closed(sides)
+            points, values = closed(sides)
             if count <= self.max_cluster:
                 located = self._locate(function, box, points, values, count, scale)
                 if located is not None:
@@ -115,111 +165,64 @@ class ArgumentPrinciple(RootFinder):
             messages.append(f"found {found} of the {total} roots counted in the region")
         return roots, total, complete, messages
 
-    # ------------------------------------------------------------------ the contour
-    def _side(self, function, a: complex, b: complex, n: int, scale: float):
-        """Samples from ``a`` to ``b`` (ends included), refined and checked."""
-        points = np.linspace(a, b, max(int(n), 4) + 1)
-        return self._refine(function, points, function(points), scale, check=True)
-
-    def _sides(self, function, box: Region, scale: float):
-        """The four sides of ``box``, counter-clockwise from the lower left corner."""
-        corners = box.corners()
-        n = max(4, self.points // 4)
-        return [self._side(function, corners[i], corners[(i + 1) % 4], n, scale) for i in range(4)]
-
-    def _contour(self, function, box: Region, scale: float):
-        """Samples around ``box`` (closed, counter-clockwise) and ``log F`` there."""
-        return _closed(self._sides(function, box, scale))
-
-    def _refine(self, function, points, values, scale, check: bool = True):
-        """Halve the intervals across which ``log F`` changes too much; with ``check``,
-        then halve every interval once more to make sure that no winding hid between two
-        samples (a change of ``2 pi k + small`` looks small), and go on until that holds."""
-        floor = 1e-13 * scale
-        verified = not check
-        for _ in range(80):
-            d = np.diff(values)
-            jump = (np.abs(_wrap(d.imag)) > self.max_step) | (np.abs(d.real) > self.max_log_step)
-            jump |= ~np.isfinite(d)
-            if not np.any(jump):
-                if verified:
-                    return points, values
-                jump[:] = True  # the a-posteriori check: every interval halved once
-                verified = True
-            else:
-                verified = not check
-            idx = np.flatnonzero(jump)
-            if np.min(np.abs(points[idx + 1] - points[idx])) < floor:
-                raise _Unresolved
-            middle = 0.5 * (points[idx] + points[idx + 1])
-            new = function(middle)
-            points = np.insert(points, idx + 1, middle)
-            values = np.insert(values, idx + 1, new)
-        raise _Unresolved
-
-    @staticmethod
-    def _winding(values) -> int:
-        total = np.sum(_wrap(np.diff(values.imag))) / (2 * np.pi)
-        count = round(total)
-        if abs(total - count) > 0.05:  # the sampling rule makes this impossible; a guard
-            raise RuntimeError(f"the winding number {total:.3f} is not an integer")
-        return count
-
+    # ------------------------------------------------------------------ cutting
     def _split(self, function, box: Region, sides, count: int, scale: float):
         """Cut ``box`` across its longer side, reusing the samples of its sides."""
         bottom, right, top, left = sides
         (x0, x1), (y0, y1) = box.real, box.imag
         perimeter = 2 * (box.width + box.height)
-        for fraction in (0.5, 0.4617, 0.5383, 0.4231, 0.5769, 0.3846):
+        sampler = self.sampler
+        corners = box.corners()
+        for fraction in _CUT_FRACTIONS:
             halves = box.split(fraction)
             try:
                 if box.width >= box.height:
                     c = x0 + fraction * box.width
-                    n = self.points * box.height / perimeter
-                    cut = self._side(function, complex(c, y0), complex(c, y1), n, scale)
+                    n = sampler.points * box.height / perimeter
+                    cut = sampler.side(function, complex(c, y0), complex(c, y1), n, scale)
                     lower, upper = cut[0][0], cut[0][-1]
                     first = [
-                        _piece(function, bottom, box.corners()[0], lower, self, scale),
+                        sampler.piece(function, bottom, corners[0], lower, scale),
                         cut,
-                        _piece(function, top, upper, box.corners()[3], self, scale),
+                        sampler.piece(function, top, upper, corners[3], scale),
                         left,
                     ]
                     second = [
-                        _piece(function, bottom, lower, box.corners()[1], self, scale),
+                        sampler.piece(function, bottom, lower, corners[1], scale),
                         right,
-                        _piece(function, top, box.corners()[2], upper, self, scale),
-                        _reverse(cut),
+                        sampler.piece(function, top, corners[2], upper, scale),
+                        reversed_side(cut),
                     ]
                 else:
                     d = y0 + fraction * box.height
-                    n = self.points * box.width / perimeter
-                    cut = self._side(function, complex(x0, d), complex(x1, d), n, scale)
+                    n = sampler.points * box.width / perimeter
+                    cut = sampler.side(function, complex(x0, d), complex(x1, d), n, scale)
                     west, east = cut[0][0], cut[0][-1]
                     first = [
                         bottom,
-                        _piece(function, right, box.corners()[1], east, self, scale),
-                        _reverse(cut),
-                        _piece(function, left, west, box.corners()[0], self, scale),
+                        sampler.piece(function, right, corners[1], east, scale),
+                        reversed_side(cut),
+                        sampler.piece(function, left, west, corners[0], scale),
                     ]
                     second = [
                         cut,
-                        _piece(function, right, east, box.corners()[2], self, scale),
+                        sampler.piece(function, right, east, corners[2], scale),
                         top,
-                        _piece(function, left, box.corners()[3], west, self, scale),
+                        sampler.piece(function, left, corners[3], west, scale),
                     ]
-            except _Unresolved:
+            except Unresolved:
                 continue
             children = (first, second)
-            counts = [self._winding(_closed(child)[1]) for child in children]
+            counts = [winding(closed(child)[1]) for child in children]
             if sum(counts) != count:  # a root on the cut was counted twice or not at all
                 continue
             return [(h, c, n) for h, c, n in zip(halves, children, counts, strict=True)]
-        raise RuntimeError(f"could not cut the rectangle around {box.centre:.6g} cleanly")
+        raise NumericalError(f"could not cut the rectangle around {box.centre:.6g} cleanly")
 
     # ------------------------------------------------------------------ locating
     def _moments(self, points, values, count):
         d = np.diff(values)
-        d = d.real + 1j * _wrap(d.imag)
+        d = d.real + 1j * wrap_phase(d.imag)
         z0 = points.mean()
         z = points - z0  # moments about the centre, for accuracy
         sums = []
@@ -246,7 +249,7 @@ class ArgumentPrinciple(RootFinder):
         )
         if not np.all(converged) or not np.all(box.contains(roots, 1e-9 * box.size)):
             return None
-        groups = _group(roots, 1e-7 * box.size)
+        groups = group(roots, 1e-7 * box.size)
         out = []
         for members in groups:
             centre = roots[members].mean()
@@ -261,10 +264,10 @@ class ArgumentPrinciple(RootFinder):
                     (centre.imag - radius, centre.imag + radius),
                 )
                 try:
-                    _, vals = self._contour(function, small, scale)
-                except _Unresolved:
+                    _, vals = self.sampler.contour(function, small, scale)
+                except Unresolved:
                     return None
-                if self._winding(vals) != m:
+                if winding(vals) != m:
                     return None
                 out.extend(self._separate(function, small, centre, m, scale))
             else:
@@ -282,13 +285,13 @@ class ArgumentPrinciple(RootFinder):
         """``m`` roots counted in the small square ``small``: distinct if Newton can tell
         them apart from the square's own (accurate) moments, else one ``m``-fold root."""
         try:
-            points, values = self._contour(function, small, scale)
-        except _Unresolved:
+            points, values = self.sampler.contour(function, small, scale)
+        except Unresolved:
             points = None
         if points is not None:
             seeds = self._moments(points, values, m)
             roots, converged = newton(function, seeds, np.ones(m), small.size, self.tolerance)
-            groups = _group(roots, 1e-6 * small.size)
+            groups = group(roots, 1e-6 * small.size)
             if (
                 np.all(converged)
                 and np.all(small.contains(roots, 1e-9 * small.size))
@@ -304,43 +307,3 @@ class ArgumentPrinciple(RootFinder):
         return Root(
             complex(centre), count, float(residual(function, [centre], box.size)[0]), box.size
         )
-
-
-def _closed(sides) -> tuple[np.ndarray, np.ndarray]:
-    """The closed contour of four sides (each from its start corner to its end)."""
-    points = np.concatenate([side[0][:-1] for side in sides] + [sides[0][0][:1]])
-    values = np.concatenate([side[1][:-1] for side in sides] + [sides[0][1][:1]])
-    return points, values
-
-
-def _reverse(side):
-    return side[0][::-1].copy(), side[1][::-1].copy()
-
-
-def _piece(function, side, start: complex, end: complex, finder, scale):
-    """The part of a sampled side between two of its points (in the side's direction or
-    against it), with the samples it already has; the ends must be sampled points of the
-    side or of a cut through it (their values are looked up)."""
-    points, values = side
-    a, b = points[0], points[-1]
-    t = ((points - a) / (b - a)).real
-    ts, te = ((start - a) / (b - a)).real, ((end - a) / (b - a)).real
-    low, high = min(ts, te), max(ts, te)
-    inside = (t > low + 1e-12) & (t < high - 1e-12)
-    ends = function(np.array([start, end]))
-    pts = np.concatenate([[start], points[inside][:: 1 if te > ts else -1], [end]])
-    vals = np.concatenate([[ends[0]], values[inside][:: 1 if te > ts else -1], [ends[1]]])
-    return finder._refine(function, pts, vals, scale, check=False)
-
-
-def _group(values: np.ndarray, distance: float) -> list[list[int]]:
-    """Indices of values within ``distance`` of each other (single linkage)."""
-    groups: list[list[int]] = []
-    for i, v in enumerate(values):
-        for group in groups:
-            if np.min(np.abs(values[group] - v)) <= distance:
-                group.append(i)
-                break
-        else:
-            groups.append([i])
-    return groups

@@ -4,8 +4,10 @@ A finder takes an *analytic function given by its logarithm* (``log F`` vectoris
 array of points; the imaginary part is the argument, so nothing overflows) and a
 rectangular region of the complex plane, and returns every root inside with its
 multiplicity and residual, or says what it could not resolve. Subclasses fill
-:meth:`RootFinder._search`; :meth:`RootFinder.find` keeps the bookkeeping (the search
-margin, Newton polishing, the final count), in the manner of scipy's ``OdeSolver``.
+:meth:`RootFinder._search` (which counts, locates and polishes); :meth:`RootFinder.find`
+keeps the bookkeeping (the search margin, the count of evaluations, the roots kept inside
+the region and their order), in the manner of scipy's ``OdeSolver``. A finder that starts
+from approximate roots says so by ``needs_seeds``, and its caller supplies them.
 """
 
 from __future__ import annotations
@@ -13,13 +15,34 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
-__all__ = ["FoundRoots", "LogFunction", "Region", "Root", "RootFinder", "newton"]
+from ..errors import StabilityInputError
+
+__all__ = [
+    "SEARCH_MARGIN",
+    "FoundRoots",
+    "LogFunction",
+    "Region",
+    "Root",
+    "RootFinder",
+    "log_derivative",
+    "newton",
+    "residual",
+    "wrap_phase",
+]
 
 #: ``log F`` at an array of complex points (shape (m,) -> (m,), complex).
 LogFunction = Callable[[np.ndarray], np.ndarray]
+
+#: The fraction of its width and height by which a region is grown into the search
+#: contour. A root on the region's edge (a user's region ending at ``Re = 0``, where a
+#: neutral root lies) is then 1.7 % inside the contour, where the sampling resolves it,
+#: and the contour's edges are not at the region's round values (``0``, ``+-R/2``) nor at
+#: a simple fraction of its size, where roots of a symmetric system may sit.
+SEARCH_MARGIN = 0.0173
 
 
 @dataclass(frozen=True)
@@ -32,12 +55,14 @@ class Region:
 
     def __post_init__(self):
         if not (self.real[0] < self.real[1] and self.imag[0] < self.imag[1]):
-            raise ValueError(
+            raise StabilityInputError(
                 f"a region needs real[0] < real[1] and imag[0] < imag[1], got "
                 f"real = {self.real}, imag = {self.imag}"
             )
         if not all(np.isfinite([*self.real, *self.imag])):
-            raise ValueError("a region must have finite bounds")
+            raise StabilityInputError(
+                f"a region must have finite bounds, got real = {self.real}, imag = {self.imag}"
+            )
 
     @property
     def width(self) -> float:
@@ -152,7 +177,8 @@ class _Counted:
         return np.asarray(self.function(z), complex)
 
 
-def _wrap(phase):
+def wrap_phase(phase):
+    """An angle (or a change of angle) brought into ``[-pi, pi)``, rad."""
     return (np.asarray(phase) + np.pi) % (2 * np.pi) - np.pi
 
 
@@ -233,13 +259,16 @@ class RootFinder(ABC):
     margin : float
         The search contour is the region grown by this fraction on every side, so that a
         root at the region's edge lies well inside it; only roots in the region are
-        returned.
+        returned (:data:`SEARCH_MARGIN`).
     """
 
     #: Name in the settings' ``root_finder`` (filled by subclasses).
-    name: str = ""
+    name: ClassVar[str] = ""
+    #: Whether :meth:`find` wants ``seeds`` (approximate roots): the caller then gets them
+    #: from the problem (``StabilityProblem.seeds``) and passes them.
+    needs_seeds: ClassVar[bool] = False
 
-    def __init__(self, tolerance: float = 1e-12, margin: float = 0.0173):
+    def __init__(self, tolerance: float = 1e-12, margin: float = SEARCH_MARGIN):
         self.tolerance = float(tolerance)
         self.margin = float(margin)
 
@@ -252,8 +281,14 @@ class RootFinder(ABC):
             ``log F`` at an array of points.
         region : Region
         seeds : array_like of complex, optional
-            Approximate roots (e.g. eigenvalues of a discretised problem); used by finders
-            that start from them.
+            Approximate roots (e.g. eigenvalues of a discretised problem); used by the
+            finders that start from them (``needs_seeds``), ignored by the others.
+
+        Raises
+        ------
+        NumericalError
+            If the search failed (a root on every contour tried, a rectangle that cannot
+            be cut cleanly).
         """
         counted = _Counted(function)
         search = region.expanded(self.margin)

@@ -1,0 +1,262 @@
+r"""The contract of a transfer along the linearised cable, in the manner of scipy's ``OdeSolver``.
+
+A transfer carries the solutions that vanish in displacement at the *fixed* end (two in
+the plane, one out of it) to the end that moves, re-orthonormalising them (QR) at every
+station so that exponentially growing and decaying parts do not swamp one another: the
+end response depends only on the subspace they span. The R factors are kept, so that the
+state along the cable for a given end displacement is recovered by back-substitution.
+
+:meth:`Transfer.end_response` keeps the bookkeeping (the checks, the frame and tension of
+the moving end, the state's scaling, the basis at the fixed end, the end displacement and
+force bases); a subclass fills :meth:`Transfer._propagate`, usually with
+:meth:`Transfer._carry`, which walks the basis from station to station and keeps the
+bases and triangular factors.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+import numpy as np
+
+from ...errors import NumericalError
+from ..coefficients import Equilibrium, Stations, in_plane_matrices, lateral_matrices
+from ..drag import DragDerivatives
+from ..errors import LinearInputError, LinearisationNotApplicable
+from .response import EndResponse
+
+if TYPE_CHECKING:
+    from ..model import LinearCable
+
+__all__ = ["ENDS", "PLANES", "STATE_SIZE", "Transfer", "TransferOptions"]
+
+PLANES = ("in-plane", "lateral")
+ENDS = ("top", "bottom")
+
+#: Size of the state: ``(xi, eta, tau, theta)`` in the plane, ``(zeta, sigma)`` out of it.
+STATE_SIZE = {"in-plane": 4, "lateral": 2}
+
+#: ``(i, basis) -> (basis, R)``: the orthonormal basis carried across interval ``i`` (from
+#: the station nearer the fixed end to the other) and the triangular factor of the step.
+Advance = Callable[[int, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+@dataclass(frozen=True)
+class TransferOptions:
+    """The options of :meth:`LinearCable.end_response` a transfer may take.
+
+    Attributes
+    ----------
+    segments : int
+        DeLaurier's constant-coefficient segments (``segments``).
+    rtol : float
+        Relative tolerance of an integration of the exact coefficients (``magnus``,
+        ``ode``).
+    points : int
+        Stations at which the integrations report the states (``magnus``: steps of the
+        coarsest grid; ``ode``: equally spaced stations, ends included).
+    drag_derivatives : DragDerivatives, optional
+        Drag derivatives replacing those of the segments, one row per segment (an
+        amplitude-dependent equivalent linearisation); ``segments`` only.
+    """
+
+    segments: int = 64
+    rtol: float = 1e-8
+    points: int = 33
+    drag_derivatives: DragDerivatives | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class Transfer(ABC):
+    """One way of carrying the fixed end's admissible states along the linearised cable.
+
+    The contract (as scipy's ``OdeSolver`` states its own):
+
+    1. A transfer is a frozen dataclass built for one equilibrium, with keyword fields:
+       ``equilibrium``, ``rotating_stream`` and its own options.
+       :meth:`from_cable` builds it from a :class:`~cablebody.linear.LinearCable` and the
+       options of ``LinearCable.end_response``; a subclass with options of its own fills
+       :meth:`_options`.
+    2. ``name`` (class data) is its key in :data:`cablebody.linear.TRANSFERS`, which is
+       also the ``method`` of the case file's settings; ``takes_drag_derivatives`` says
+       whether it takes replacement drag derivatives.
+    3. A subclass implements ``_propagate(lam, plane, at, scale)`` and returns the bases
+       and triangular factors at its stations (shapes as :class:`EndResponse`) and the
+       stations' arc lengths, ascending from the bottom. :meth:`_carry` does the walk
+       and the bookkeeping given a one-step ``advance``; :meth:`_coefficients` gives the
+       scaled matrices ``A0, A1, A2`` of ``y' = (A0 + lambda A1 + lambda^2 A2) y``.
+    4. It may override :meth:`_tension_scale`, the tension (N) the state is scaled by.
+
+    :meth:`end_response` is public and not overridden: it checks the arguments, scales
+    the state and turns the carried basis at the moving end into the end response.
+
+    Attributes
+    ----------
+    equilibrium : Equilibrium
+    rotating_stream : bool
+        Breslin's added-mass term of the turning stream (App. A, eq. A21).
+    """
+
+    name: ClassVar[str] = ""
+    #: Whether :meth:`_options` takes ``TransferOptions.drag_derivatives`` (for the
+    #: equivalent linearisation); :meth:`from_cable` refuses them otherwise.
+    takes_drag_derivatives: ClassVar[bool] = False
+
+    equilibrium: Equilibrium
+    rotating_stream: bool = False
+
+    # ------------------------------------------------------------------ building
+    @classmethod
+    def from_cable(cls, cable: LinearCable, options: TransferOptions | None = None) -> Transfer:
+        """This transfer of ``cable``, with the options of ``LinearCable.end_response``.
+
+        Raises
+        ------
+        LinearInputError
+            If ``options`` give drag derivatives to a transfer that does not take them.
+        """
+        options = TransferOptions() if options is None else options
+        if options.drag_derivatives is not None and not cls.takes_drag_derivatives:
+            raise LinearInputError(
+                f"drag_derivatives replace those of DeLaurier's segments: the {cls._label()} "
+                "transfer has none to replace"
+            )
+        own = cls._options(cable, options)
+        return cls(equilibrium=cable.equilibrium, rotating_stream=cable.rotating_stream, **own)
+
+    @classmethod
+    def _options(cls, cable: LinearCable, options: TransferOptions) -> dict[str, Any]:
+        """The subclass's own fields from ``cable`` and ``options`` (none by default)."""
+        return {}
+
+    @classmethod
+    def _label(cls) -> str:
+        return repr(cls.name) if cls.name else cls.__name__
+
+    # ------------------------------------------------------------------ the template
+    def end_response(self, growth_rate, at: str = "top", plane: str = "in-plane") -> EndResponse:
+        """The response at ``at`` with the other end fixed, for many growth rates.
+
+        Parameters
+        ----------
+        growth_rate : complex or array_like, shape (m,), 1/s
+            ``lambda``; ``1j * omega`` for harmonic motion.
+        at : {"top", "bottom"}
+            The end that moves.
+        plane : {"in-plane", "lateral"}
+
+        Raises
+        ------
+        LinearInputError
+            For an unknown ``plane`` or ``at``.
+        LinearisationNotApplicable
+            If the moving end has no tension (a free end) in the plane.
+        NumericalError
+            If the transfer overflowed or did not converge.
+        """
+        if plane not in PLANES:
+            raise LinearInputError(f"plane must be one of {PLANES}, got {plane!r}")
+        if at not in ENDS:
+            raise LinearInputError(f"at must be one of {ENDS}, got {at!r}")
+        lam = np.atleast_1d(np.asarray(growth_rate, complex))
+        tension, angle = self._end_frame(at)
+        if plane == "in-plane" and not tension > 0:
+            raise LinearisationNotApplicable(
+                f"the {at} end has no tension (a free end): it has no impedance"
+            )
+        constants = self.equilibrium.constants
+        if plane == "in-plane":
+            scale = np.array([constants.length, constants.length, self._tension_scale(), 1.0])
+        else:
+            scale = np.array([constants.length, self._tension_scale()])
+        bases, triangles, arc_length = self._propagate(lam, plane, at, scale)
+        return self._finish(lam, at, plane, bases, triangles, arc_length, scale, tension, angle)
+
+    @abstractmethod
+    def _propagate(
+        self, lam: np.ndarray, plane: str, at: str, scale: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``bases (p, m, k_state, k)``, ``triangles (p, m, k, k)`` and ``arc_length (p,)``.
+
+        ``lam`` has shape ``(m,)``; ``scale`` is the state's scaling (the matrices of
+        :meth:`_coefficients` are for the scaled state).
+        """
+
+    def _tension_scale(self) -> float:
+        """The tension the state is scaled by, N: the largest of the equilibrium."""
+        return float(np.max(self.equilibrium.result.tension))
+
+    # ------------------------------------------------------------------ for subclasses
+    def _coefficients(self, stations: Stations, plane: str, scale: np.ndarray):
+        """``A0, A1, A2`` at ``stations`` for the scaled state, each ``(n, k_state, k_state)``."""
+        build = in_plane_matrices if plane == "in-plane" else lateral_matrices
+        a0, a1, a2 = build(stations, self.equilibrium.constants, self.rotating_stream)
+        # Scaled state y_hat = y / scale: A_hat = D^-1 A D with D = diag(scale).
+        factor = scale[None, None, :] / scale[None, :, None]
+        return a0 * factor, a1 * factor, a2 * factor
+
+    @staticmethod
+    def _carry(
+        lam: np.ndarray, plane: str, at: str, intervals: int, advance: Advance, every: int = 1
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Walk the fixed end's basis across ``intervals`` intervals towards ``at``.
+
+        Interval ``i`` lies between stations ``i`` and ``i + 1`` (from the bottom);
+        ``advance(i, basis)`` carries the orthonormal basis across it. The basis is kept
+        at every ``every``-th station, with the product of the triangular factors since
+        the last one kept (the identity at the fixed end).
+
+        Returns
+        -------
+        bases : ndarray, shape (intervals // every + 1, m, k_state, k), complex
+        triangles : ndarray, shape (intervals // every + 1, m, k, k), complex
+        """
+        m, k_state = lam.size, STATE_SIZE[plane]
+        k = k_state // 2
+        basis = np.zeros((m, k_state, k), complex)
+        for j in range(k):
+            basis[:, k + j, j] = 1.0  # zero displacement, unit force components
+        p = intervals // every + 1
+        bases = np.empty((p, m, k_state, k), complex)
+        triangles = np.empty((p, m, k, k), complex)
+        triangles[:] = np.eye(k)
+        bases[0 if at == "top" else p - 1] = basis
+        order = range(intervals) if at == "top" else range(intervals - 1, -1, -1)
+        product = None
+        for i in order:
+            basis, r = advance(i, basis)
+            product = r if product is None else r @ product
+            station = i + 1 if at == "top" else i
+            if station % every == 0:
+                bases[station // every], triangles[station // every] = basis, product
+                product = None
+        return bases, triangles
+
+    # ------------------------------------------------------------------ the ends
+    def _end_frame(self, at: str) -> tuple[float, float]:
+        """The string tension (N) and angle (rad) of the equilibrium at the moving end."""
+        s_end = self.equilibrium.constants.length if at == "top" else 0.0
+        _, z, tension, angle = self.equilibrium.result.at(s_end)[:, 0]
+        return float(self.equilibrium.string_tension(tension, z)), float(angle)
+
+    @staticmethod
+    def _finish(lam, at, plane, bases, triangles, arc_length, scale, tension, angle):
+        """The end's displacement and force bases (global components) from its basis."""
+        end = bases[-1] if at == "top" else bases[0]
+        physical = end * scale[None, :, None]
+        sign = -1.0 if at == "top" else 1.0
+        if plane == "in-plane":
+            rotation = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+            displacement = rotation @ physical[:, 0:2, :]
+            force = sign * rotation @ (np.array([1.0, tension])[:, None] * physical[:, 2:4, :])
+        else:
+            displacement = physical[:, 0:1, :]
+            force = sign * physical[:, 1:2, :]
+        if not (np.all(np.isfinite(displacement)) and np.all(np.isfinite(force))):
+            raise NumericalError(
+                "the transfer along the cable overflowed: use more segments (or the 'ode' method)"
+            )
+        return EndResponse(lam, at, plane, displacement, force, arc_length, scale, bases, triangles)
