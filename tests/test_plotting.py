@@ -148,7 +148,7 @@ def test_unknown_kind_is_refused(request, fixture):
 
 
 def test_a_colour_bar_goes_on_the_figure_of_the_given_axes(kite):
-    """plot_locus (and plot_map) put their colour bar on ``ax.figure``, not pyplot's."""
+    """plot_locus puts its colour bar on ``ax.figure``, not pyplot's."""
     _, locus = kite
     figure = Figure()
     ax = locus.plot(ax=figure.add_subplot())

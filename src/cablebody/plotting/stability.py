@@ -14,8 +14,9 @@ characteristic function itself evaluated on a grid.
 * :func:`plot_critical`: a critical point's sampled margins against its parameter, the
   crossing marked.
 * :func:`plot_root_extraction`: both families' zero curves for a :class:`StabilityResult`.
-* :func:`plot_map`: a stability map's margin over its two parameters, the neutral curve
-  drawn.
+
+A stability map (:func:`cablebody.stability.stability_map`) is drawn by
+:func:`cablebody.plotting.sweep.plot_sweep_stability_map`, as a stability sweep is.
 
 The axes policy (``ax=None``: a pyplot figure; a Figure or Axes: drawn there) is that of
 :mod:`cablebody.plotting._axes`. A case parameter is shown in its SI unit (m for a length,
@@ -41,7 +42,6 @@ __all__ = [
     "parameter_unit",
     "plot_critical",
     "plot_locus",
-    "plot_map",
     "plot_mode",
     "plot_real_part",
     "plot_root_extraction",
@@ -396,26 +396,3 @@ def plot_mode(
     right.legend(fontsize=8)
     right.grid(alpha=0.3)
     return axes
-
-
-def plot_map(dataset, family: str = "lateral", ax: Axes | None = None):
-    """A stability map (:func:`cablebody.stability.stability_map`): the margin (largest
-    real part, 1/s) of ``family`` over the two parameters, with the neutral curve.
-
-    Returns
-    -------
-    matplotlib Axes
-    """
-    ax = single_axes(ax, figsize=(6, 5))
-
-    margin = dataset[f"margin_{family}"].values.T
-    x, y = dataset["x"].values, dataset["y"].values
-    limit = np.nanmax(np.abs(margin)) or 1.0
-    mesh = ax.pcolormesh(x, y, margin, cmap="RdBu_r", vmin=-limit, vmax=limit, shading="auto")
-    ax.figure.colorbar(mesh, ax=ax, label=f"{family} margin (1/s)")
-    if np.nanmin(margin) < 0 < np.nanmax(margin):
-        ax.contour(x, y, margin, levels=[0.0], colors="k", linewidths=1.2)
-    ax.set_xlabel(dataset["x"].attrs.get("long_name", "x"))
-    ax.set_ylabel(dataset["y"].attrs.get("long_name", "y"))
-    ax.set_title(f"{family} stability (red: unstable)")
-    return ax
