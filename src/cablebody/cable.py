@@ -20,6 +20,12 @@ _ForcePerLength = bounded("force_per_length", 1e6)
 __all__ = ["Cable", "CableProperties"]
 
 
+#: Memo of :meth:`Cable.properties`: (id, density, gravity) -> (cable, properties), oldest
+#: first, at most ``_PROPERTIES_KEPT`` entries.
+_PROPERTIES: dict = {}
+_PROPERTIES_KEPT = 64
+
+
 class Cable(BaseModel):
     """A uniform cable, as the case file gives it.
 
@@ -101,7 +107,27 @@ class Cable(BaseModel):
         return self.model_copy(update={"length": float(length)})
 
     def properties(self, density: float, gravity: float) -> CableProperties:
-        """The SI numbers the solvers use, for a fluid of this density and gravity."""
+        """The SI numbers the solvers use, for a fluid of this density and gravity.
+
+        The last few are kept (the cable is frozen, so they cannot change, and the solvers
+        ask on every call: a closed-form catenary solve takes only ten times as long as
+        building them). The memo is outside the model, so equality and ``model_dump`` are
+        untouched; it holds the cable itself, so an ``id`` is never reused while kept.
+        """
+        key = (id(self), density, gravity)
+        known = _PROPERTIES.get(key)
+        if known is not None and known[0] is self:
+            return known[1]
+        properties = self._compute_properties(density, gravity)
+        _PROPERTIES[key] = (self, properties)
+        if len(_PROPERTIES) > _PROPERTIES_KEPT:
+            try:  # the oldest goes (another thread may have taken it first)
+                _PROPERTIES.pop(next(iter(_PROPERTIES)), None)
+            except (RuntimeError, StopIteration):
+                pass
+        return properties
+
+    def _compute_properties(self, density: float, gravity: float) -> CableProperties:
         if self.mass_per_length is not None:
             mass = self.mass_per_length
         else:

@@ -153,6 +153,7 @@ def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
         [catenary.anchor_tension, catenary.fairlead_tension],
         [bottom, top],
     ])
+    ends.flags.writeable = False  # the result's own array: no copy needed to freeze it
     profile = PiecewiseProfile(
         [(0.0, case.cable.length, catenary.profile)], offset=(x_anchor, z_anchor), mirror=mirror
     )
