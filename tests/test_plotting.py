@@ -120,11 +120,14 @@ def test_plot_returns_axes_on_a_pyplot_figure_and_writes_nothing(
 @pytest.mark.parametrize(("fixture", "kind", "panels"), PLOTS)
 def test_plot_on_a_given_figure_uses_no_pyplot(request, fixture, kind, panels):
     """A Figure made without pyplot (what the command line passes) gets the panels, and
-    pyplot stays empty."""
+    pyplot gains no figure (compared with what it held before: other tests in the same
+    process may have left theirs open)."""
+    result = request.getfixturevalue(fixture)
+    before = set(plt.get_fignums())
     figure = Figure()
-    axes = axes_list(request.getfixturevalue(fixture).plot(ax=figure, kind=kind))
+    axes = axes_list(result.plot(ax=figure, kind=kind))
     assert all(ax.figure is figure for ax in axes) and len(axes) == panels
-    assert plt.get_fignums() == []
+    assert set(plt.get_fignums()) == before
 
 
 def test_stability_locus_and_critical_plots_follow_the_contract(kite):

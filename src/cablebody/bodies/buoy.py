@@ -16,8 +16,9 @@ Units of the 3 x 3 matrices, rows and columns in the order (surge, heave, pitch)
 N/m and N m/rad on the diagonal of ``C``; kg, kg and kg m^2 on that of ``M + A``; mixed
 (kg m, N/rad) off it. ``F`` is in N/m, N/m and N m/m.
 
-A capytaine hydrodynamic dataset can be read with :meth:`Buoy.from_capytaine` (only
-xarray is needed; capytaine itself is not imported).
+A capytaine hydrodynamic dataset can be read with :meth:`Buoy.from_capytaine`, which
+calls :func:`cablebody.io.capytaine.buoy_from_capytaine`: the reading lives in ``io/``,
+and this module imports neither xarray nor capytaine.
 """
 
 from __future__ import annotations
@@ -177,14 +178,13 @@ class Buoy(BaseModel):
     ) -> Buoy:
         """A buoy from a capytaine hydrodynamic dataset (``capytaine.assemble_dataset``).
 
+        A thin convenience for :func:`cablebody.io.capytaine.buoy_from_capytaine` (imported
+        when called, so this module imports no xarray); the parameters are the same.
+
         Parameters
         ----------
         dataset : xarray.Dataset or path
-            With ``omega``, ``radiating_dof``, ``influenced_dof`` and the variables
-            ``added_mass``, ``radiation_damping`` and ``diffraction_force`` (plus
-            ``Froude_Krylov_force``), with dofs named ``Surge``, ``Heave``, ``Pitch``.
-            A NetCDF file written by capytaine (complex parts along a ``complex``
-            dimension) is read too.
+            A capytaine dataset, or the NetCDF file capytaine writes.
         mass, pitch_inertia : kg, kg m^2
         attachment : (x_c, z_c), m
         hydrostatic : 3 x 3, optional
@@ -192,61 +192,18 @@ class Buoy(BaseModel):
         wave_direction : rad
             Which wave heading of the dataset (0: waves travelling towards +x).
 
-        Notes
-        -----
-        capytaine writes ``Re(X exp(-i omega t))``; cablebody uses ``exp(+i omega t)``,
-        so its complex forces are conjugated here.
+        Returns
+        -------
+        Buoy
         """
-        import xarray as xr
+        from ..io.capytaine import buoy_from_capytaine
 
-        if not isinstance(dataset, xr.Dataset):
-            dataset = xr.open_dataset(dataset)
-        if "complex" in dataset.dims:
-            parts = dataset.sel(complex="re"), dataset.sel(complex="im")
-            dataset = dataset.sel(complex="re").copy()
-            for name in ("diffraction_force", "Froude_Krylov_force"):
-                if name in parts[0]:
-                    dataset[name] = parts[0][name] + 1j * parts[1][name]
-        dofs = ["Surge", "Heave", "Pitch"]
-        missing = [d for d in dofs if d not in list(dataset["influenced_dof"].values)]
-        if missing:
-            raise ValueError(f"the capytaine dataset has no dof {', '.join(missing)}")
-        data = dataset.sortby("omega")
-        omega = tuple(float(w) for w in data["omega"].values)
-
-        def matrix(name):
-            values = data[name].sel(radiating_dof=dofs, influenced_dof=dofs)
-            values = values.transpose("omega", "influenced_dof", "radiating_dof").values
-            return MatrixTable(omega=omega, values=tuple(map(tuple, np.real(values).tolist())))
-
-        force = 0.0
-        for name in ("diffraction_force", "Froude_Krylov_force"):
-            if name in data:
-                part = data[name].sel(influenced_dof=dofs)
-                if "wave_direction" in part.dims:
-                    part = part.sel(wave_direction=wave_direction, method="nearest")
-                force = force + np.conj(part.transpose("omega", "influenced_dof").values)
-        excitation = VectorTable(
-            omega=omega,
-            real=tuple(map(tuple, np.real(force).tolist())),
-            imag=tuple(map(tuple, np.imag(force).tolist())),
-        )
-        if hydrostatic is None and "hydrostatic_stiffness" in data:
-            stiffness = data["hydrostatic_stiffness"].sel(radiating_dof=dofs, influenced_dof=dofs)
-            hydrostatic = stiffness.transpose("influenced_dof", "radiating_dof").values.real
-        return cls(
+        buoy = buoy_from_capytaine(
+            dataset,
             mass=mass,
             pitch_inertia=pitch_inertia,
-            added_mass=matrix("added_mass"),
-            damping=matrix("radiation_damping"),
-            hydrostatic=tuple(
-                map(
-                    tuple,
-                    np.asarray(
-                        hydrostatic if hydrostatic is not None else np.zeros((3, 3)), float
-                    ).tolist(),
-                )
-            ),
-            excitation=excitation,
             attachment=attachment,
+            hydrostatic=hydrostatic,
+            wave_direction=wave_direction,
         )
+        return buoy if cls is Buoy else cls(**dict(buoy))

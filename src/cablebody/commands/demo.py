@@ -293,7 +293,10 @@ def command(
         results = run_demo(out, case or None)
     figures = sum(len(result.figures) for result in results)
     plural = "" if figures == 1 else "s"
-    typer.echo(f"report written to {out}/summary.md ({figures} figure{plural}, summary.json)")
+    typer.echo(
+        f"report written to {out}/summary.md and {out}/index.html "
+        f"({figures} figure{plural}, summary.json)"
+    )
     failures = [line for result in results for line in result.failures]
     for line in failures:
         typer.echo(f"error: {line}", err=True)

@@ -8,6 +8,8 @@ files that ship inside the package.
 * One builder module per analysis: :mod:`.statics`, :mod:`.stability`, :mod:`.frequency`,
   :mod:`.transient`, :mod:`.sweep`. The results' ``to_dataset()`` call them.
 * :mod:`.embedded`: the case files inside the package.
+* :mod:`.capytaine`: a buoy from a capytaine hydrodynamic dataset or NetCDF file
+  (:func:`buoy_from_capytaine`).
 
 xarray is imported only here, and only when a Dataset is built or read: the names below
 are loaded on first use, so ``import cablebody`` does not import xarray.
@@ -37,6 +39,7 @@ _NAMES = {
     "frequency_dataset": "frequency",
     "transient_dataset": "transient",
     "sweep_dataset": "sweep",
+    "buoy_from_capytaine": "capytaine",
 }
 
 __all__ = sorted(_NAMES)

@@ -103,7 +103,9 @@ def plot_roots(
     span = body.span if body is not None else None
     speed = body.speed if body is not None else None
     factor, label = _scale(span, speed, nondimensional)
-    for name in ("longitudinal", "lateral"):
+    from ..stability.families import FAMILIES
+
+    for name in FAMILIES:
         values = result.family(name).growth_rates * factor
         ax.plot(values.real, values.imag, "o", color=_COLOURS[name], label=name, mfc="none")
     ax.axvline(0.0, color="0.5", lw=0.8)
@@ -183,14 +185,13 @@ def plot_root_extraction(
     -------
     ndarray of two matplotlib Axes
     """
-    from ..stability.problem import StabilityProblem
+    from ..stability.families import FAMILIES
 
     axes = multi_axes(ax, 2, lambda figure: figure.subplots(1, 2), figsize=(11, 4.5))
-    problem = StabilityProblem.from_case(result.case, result.equilibrium)
-    for panel, family in zip(axes, ("longitudinal", "lateral"), strict=True):
+    for panel, family in zip(axes, FAMILIES, strict=True):
         roots = result.family(family)
         name = f"{title}: {family}" if title else family
-        plot_zero_curves(problem.model(family), roots.region, roots.roots, ax=panel,
+        plot_zero_curves(result.characteristic(family), roots.region, roots.roots, ax=panel,
                          points=points, title=name)  # fmt: skip
     return axes
 

@@ -21,6 +21,7 @@ from .._frozen import freeze_arrays
 from ..case import Case, CaseError
 from ..errors import NoAnswerError, NumericalError
 from .families import FAMILIES as FAMILY_NAMES
+from .families import check_family
 from .problem import StabilityProblem
 from .result import FamilyRoots
 from .roots import Region
@@ -57,9 +58,8 @@ class RootLocus:
         freeze_arrays(self)
 
     def family(self, name: str) -> tuple[FamilyRoots | None, ...]:
-        if name not in FAMILY_NAMES:
-            raise ValueError(f"family must be one of {FAMILY_NAMES}, got {name!r}")
-        return getattr(self, name)
+        """The roots of family ``name`` at each value (None where the analysis failed)."""
+        return getattr(self, check_family(name))
 
     def summary(self) -> dict:
         """``{"parameter", "values", "<family>_margin": [...], "failures"}``: the largest
