@@ -237,6 +237,13 @@ def test_results_are_values(kind, results):
 
 # ------------------------------------------------------------------------------- errors
 def _error_classes():
+    """Every exception class cablebody defines: every module is imported first, so the
+    list does not depend on what other tests happened to import."""
+    import importlib
+    import pkgutil
+
+    for info in pkgutil.walk_packages(cb.__path__, "cablebody."):
+        importlib.import_module(info.name)
     seen = set()
     for module in list(sys.modules.values()):
         if not getattr(module, "__name__", "").startswith("cablebody"):

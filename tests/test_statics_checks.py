@@ -23,7 +23,7 @@ from cablebody.statics import (
     SeabedWarning,
 )
 from cablebody.statics.catenary import solve_catenary
-from cablebody.statics.checks import LARGE_STRAIN, check_equilibrium
+from cablebody.statics.checks import LARGE_STRAIN, Extremes, check_equilibrium
 
 from conftest import EXAMPLES
 
@@ -83,7 +83,7 @@ def test_line_below_a_declared_seabed_warns():
     z = np.array([-80.0, -82.0, -60.0, -30.0, -2.0])
     tension = np.full(5, 1e4)
     with pytest.warns(SeabedWarning, match=r"2 m below the seabed \(z = -80 m\)"):
-        check_equilibrium(case, s, z, tension)
+        check_equilibrium(case, Extremes.of_samples(s, z, tension))
 
 
 def test_large_strain_warns_with_the_strain():

@@ -22,6 +22,7 @@ from .checks import (
     AboveSurfaceWarning,
     BelowAnchorWarning,
     CurrentTableWarning,
+    Extremes,
     LargeStrainWarning,
     SeabedWarning,
     check_equilibrium,
@@ -136,11 +137,10 @@ def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
     """The closed-form answer, checked on its extremes, with its samples left to be
     computed when first read (the dense profile costs several times the solve)."""
     x_anchor, z_anchor = case.ends.anchor
-    extremes = catenary.extremes()
-    if not np.isfinite(extremes).all():
+    points = [(s, z + z_anchor, t) for s, z, t in catenary.extreme_points()]
+    if not math.isfinite(math.fsum(value for point in points for value in point)):
         raise NumericalError("the catenary came out non-finite (a solver defect: please report)")
-    s, z, tension = extremes
-    check_equilibrium(case, s, z + z_anchor, tension)
+    check_equilibrium(case, Extremes.of_points(points))
     bottom, top = catenary.anchor_angle, catenary.fairlead_angle
     x_top = x_anchor + catenary.span
     if mirror:  # solved with the fairlead to the right of the anchor, reported as given
@@ -175,7 +175,7 @@ def _result(case: Case, shot, solver: str) -> StaticsResult:
     if not np.all(np.isfinite(samples[:3])):
         raise NumericalError("the solution has non-finite values (a solver defect: please report)")
     _, z, tension, _ = samples
-    check_equilibrium(case, s, z, tension)
+    check_equilibrium(case, Extremes.of_samples(s, z, tension))
     if np.min(tension) < 0:
         raise SlackCableError(
             f"the tension is negative at s = {s[np.argmin(tension)]:.6g} m: the cable "

@@ -339,6 +339,10 @@ class CatenarySolution:
         return np.vstack([x, sign * z, tension, sign * phi])
 
     def extremes(self) -> np.ndarray:
+        """:meth:`extreme_points` as an array, shape (3, m): rows ``s``, ``z``, ``T``."""
+        return np.array(self.extreme_points()).T
+
+    def extreme_points(self) -> list[tuple[float, float, float]]:
         """The points where the line's height or tension can be extreme, in closed form.
 
         On a grounded part the height is the seabed's and the tension rises towards the
@@ -350,9 +354,9 @@ class CatenarySolution:
 
         Returns
         -------
-        ndarray, shape (3, m), m in 2..4
-            Rows: unstretched arc length from the anchor (m), height above the anchor
-            (m), effective tension (N).
+        list of (s, z, T), 2 to 4 of them
+            Unstretched arc length from the anchor (m), height above the anchor (m),
+            effective tension (N), as plain floats.
         """
         H = self.horizontal_tension
         grounded = self.length_on_seabed
@@ -369,7 +373,7 @@ class CatenarySolution:
                 ell = -v0 / w  # the vertex, where V = 0 (profile(): dz with v = 0)
                 dz = ell * v0 / (math.hypot(H, v0) + H) + 0.5 * self.compliance * ell * v0
                 points.append((grounded + ell, sign * dz, H))
-        return np.array(points).T
+        return points
 
     def _straight_profile(self, s: np.ndarray) -> np.ndarray:
         fraction = s / self.length

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import sys
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -35,6 +36,7 @@ __all__ = [
     "AboveSurfaceWarning",
     "BelowAnchorWarning",
     "CurrentTableWarning",
+    "Extremes",
     "LargeStrainWarning",
     "SeabedWarning",
     "check_equilibrium",
@@ -72,23 +74,55 @@ class CurrentTableWarning(UserWarning):
     """The cable reaches beyond its current table, where the current is held constant."""
 
 
-def check_equilibrium(case: Case, s: np.ndarray, z: np.ndarray, tension: np.ndarray) -> None:
+@dataclass(frozen=True)
+class Extremes:
+    """Where a solved line is lowest, highest and most tense: all the checks read.
+
+    Attributes
+    ----------
+    lowest, lowest_at : float
+        Lowest height (m) and its arc length from the bottom end (m).
+    highest : float
+        Highest height, m.
+    largest_tension, largest_tension_at : float
+        Largest effective tension (N) and its arc length (m).
+    """
+
+    lowest: float
+    lowest_at: float
+    highest: float
+    largest_tension: float
+    largest_tension_at: float
+
+    @classmethod
+    def of_samples(cls, s: np.ndarray, z: np.ndarray, tension: np.ndarray) -> Extremes:
+        """From samples along the line (arrays of shape (n,): m, m, N)."""
+        low, most = int(np.argmin(z)), int(np.argmax(tension))
+        return cls(float(z[low]), float(s[low]), float(np.max(z)), float(tension[most]),
+                   float(s[most]))
+
+    @classmethod
+    def of_points(cls, points) -> Extremes:
+        """From a few ``(s, z, tension)`` points that hold every extreme (a closed form's
+        ends, touchdown and vertex), as plain floats: no array work for four numbers."""
+        low = min(points, key=lambda p: p[1])
+        most = max(points, key=lambda p: p[2])
+        return cls(low[1], low[0], max(p[1] for p in points), most[2], most[0])
+
+
+def check_equilibrium(case: Case, extremes: Extremes) -> None:
     """Warn about a solved shape where the model does not hold (see the module docstring).
 
     Parameters
     ----------
     case : Case
-    s : ndarray, shape (n,), m
-        Unstretched arc length from the bottom end.
-    z : ndarray, shape (n,), m
-        Height at ``s``.
-    tension : ndarray, shape (n,), N
-        Effective tension at ``s``.
+    extremes : Extremes
+        Where the line is lowest, highest and most tense.
     """
-    _warn_if_above_the_surface(case, z)
-    _warn_if_below_the_seabed(case, s, z)
-    _warn_if_strain_is_large(case, s, tension)
-    _warn_if_beyond_the_current_table(case, z)
+    _warn_if_above_the_surface(case, extremes)
+    _warn_if_below_the_seabed(case, extremes)
+    _warn_if_strain_is_large(case, extremes)
+    _warn_if_beyond_the_current_table(case, extremes)
 
 
 def _warn(message: str, category: type[Warning]) -> None:
@@ -99,9 +133,9 @@ def _warn(message: str, category: type[Warning]) -> None:
     warnings.warn(message, category, stacklevel=level)
 
 
-def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
+def _warn_if_above_the_surface(case: Case, extremes: Extremes) -> None:
     fluid = case.fluid
-    highest = float(z.max())
+    highest = extremes.highest
     margin = _TOLERANCE * case.cable.length
     if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + margin:
         _warn(
@@ -112,68 +146,69 @@ def _warn_if_above_the_surface(case: Case, z: np.ndarray) -> None:
         )
 
 
-def _warn_if_below_the_seabed(case: Case, s: np.ndarray, z: np.ndarray) -> None:
-    if case.configuration is Configuration.TETHERED:
-        _warn_if_below_the_tether_anchor(case, s, z)
+def _warn_if_below_the_seabed(case: Case, extremes: Extremes) -> None:
+    configuration = case.configuration
+    if configuration is Configuration.TETHERED:
+        _warn_if_below_the_tether_anchor(case, extremes)
         return
-    if case.configuration is not Configuration.TWO_POINT:
+    if configuration is not Configuration.TWO_POINT:
         return
     (_, z_anchor), (_, z_fairlead) = case.ends.anchor, case.ends.fairlead
-    lowest = int(z.argmin())
+    lowest, at = extremes.lowest, extremes.lowest_at
     margin = _TOLERANCE * case.cable.length
     if case.seabed is not None:  # the seabed is at the anchor's depth
-        depth_below = z_anchor - float(z[lowest])
+        depth_below = z_anchor - lowest
         if depth_below > margin:
             _warn(
                 f"the line passes {depth_below:.3g} m below the seabed (z = {z_anchor:.6g} m), "
-                f"lowest at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: "
+                f"lowest at z = {lowest:.6g} m, s = {at:.6g} m from the anchor: "
                 "the seabed is modelled only where the line touches down",
                 SeabedWarning,
             )
         return
     end, z_end = ("anchor", z_anchor) if z_anchor <= z_fairlead else ("fairlead", z_fairlead)
-    depth_below = z_end - float(z[lowest])
+    depth_below = z_end - lowest
     if depth_below > margin:
         _warn(
             f"the line hangs {depth_below:.3g} m below its {end} (z = {z_end:.6g} m), lowest "
-            f"at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: right for an "
+            f"at z = {lowest:.6g} m, s = {at:.6g} m from the anchor: right for an "
             "anchor on a pile or a rock, but if the seabed is there that chain is buried; "
             "declare [seabed] to let the line rest on it",
             BelowAnchorWarning,
         )
 
 
-def _warn_if_below_the_tether_anchor(case: Case, s: np.ndarray, z: np.ndarray) -> None:
+def _warn_if_below_the_tether_anchor(case: Case, extremes: Extremes) -> None:
     z_anchor = case.tether.anchor[1]
-    lowest = int(z.argmin())
-    depth_below = z_anchor - float(z[lowest])
+    depth_below = z_anchor - extremes.lowest
     if depth_below > _TOLERANCE * case.cable.length:
         _warn(
             f"the tether hangs {depth_below:.3g} m below its anchor (z = {z_anchor:.6g} m), "
-            f"lowest at z = {z[lowest]:.6g} m, s = {s[lowest]:.6g} m from the anchor: if the "
+            f"lowest at z = {extremes.lowest:.6g} m, s = {extremes.lowest_at:.6g} m from "
+            "the anchor: if the "
             "anchor is on the ground or the seabed, that part of the line would lie in it "
             "(the model has no ground contact for a tether)",
             BelowAnchorWarning,
         )
 
 
-def _warn_if_strain_is_large(case: Case, s: np.ndarray, tension: np.ndarray) -> None:
+def _warn_if_strain_is_large(case: Case, extremes: Extremes) -> None:
     stiffness = case.cable.axial_stiffness
     if stiffness is None:
         return
-    largest = int(tension.argmax())
-    strain = float(tension[largest]) / stiffness
+    tension, at = extremes.largest_tension, extremes.largest_tension_at
+    strain = tension / stiffness
     if strain > LARGE_STRAIN:
         _warn(
             f"the cable is stretched by up to {strain:.3g} ({100 * strain:.3g} %, at "
-            f"s = {s[largest]:.6g} m, tension {tension[largest]:.6g} N, EA {stiffness:.6g} N): "
+            f"s = {at:.6g} m, tension {tension:.6g} N, EA {stiffness:.6g} N): "
             f"beyond {100 * LARGE_STRAIN:g} % a linear-elastic EA does not describe a real "
             "rope, so the stretched shape is an extrapolation",
             LargeStrainWarning,
         )
 
 
-def _warn_if_beyond_the_current_table(case: Case, z: np.ndarray) -> None:
+def _warn_if_beyond_the_current_table(case: Case, extremes: Extremes) -> None:
     current = case.fluid.current
     if not isinstance(current, CurrentProfile):
         return
@@ -181,8 +216,8 @@ def _warn_if_beyond_the_current_table(case: Case, z: np.ndarray) -> None:
     margin = _TOLERANCE * case.cable.length
     by_depth = current.depth is not None
     ends = (
-        (float(z.min()), levels[0], "below", "last depth" if by_depth else "lowest level"),
-        (float(z.max()), levels[-1], "above", "first depth" if by_depth else "highest level"),
+        (extremes.lowest, levels[0], "below", "last depth" if by_depth else "lowest level"),
+        (extremes.highest, levels[-1], "above", "first depth" if by_depth else "highest level"),
     )
     for reached, level, side, name in ends:
         outside = reached < level - margin if side == "below" else reached > level + margin

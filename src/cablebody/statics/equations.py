@@ -217,8 +217,9 @@ def _solve_within_budget(rhs, span, y_start, rtol, atol, dense, events):
     )
 
 
-class _BudgetExceeded(Exception):
-    """Raised inside the right-hand side to stop a runaway integration."""
+class _BudgetExceeded(NumericalError):
+    """Raised inside the right-hand side to stop a runaway integration (caught above; a
+    ``NumericalError`` should one ever escape)."""
 
 
 def _level_crossing(level: float):

@@ -22,8 +22,10 @@ __all__ = ["ContourSampler", "Side", "Unresolved", "closed", "group", "reversed_
 Side = tuple[np.ndarray, np.ndarray]
 
 
-class Unresolved(Exception):
-    """An edge passes (numerically) through a root: the caller moves the edge."""
+class Unresolved(NumericalError):
+    """An edge passes (numerically) through a root: the caller moves the edge.
+
+    Caught inside the root finders; a ``NumericalError`` should one ever escape."""
 
 
 @dataclass(frozen=True)
