@@ -121,7 +121,7 @@ def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
     failures: list[str] = []
     header = [
         "case", "configuration", "top tension (N)", "top angle (rad)", "top angle (deg)",
-        "layback (m)", "depth (m)", "Vaz & Patel angle (rad)", "difference",
+        "x top - x bottom (m)", "z top - z bottom (m)", "Vaz & Patel angle (rad)", "difference",
         "Vaz & Patel top tension (N)", "difference",
     ]  # fmt: skip
     rows = [header, ["---", "---", *["---:"] * (len(header) - 2)]]
