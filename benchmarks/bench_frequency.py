@@ -1,7 +1,7 @@
 """Force operators of a curved mooring line in a sheared current at 500 frequencies.
 
 Issue 5's target: 500 frequencies for a curved cable in current resolved to 1e-6 in under
-2 s. The case is ``examples/mooring_depth_current.toml`` (560 m wire in 200 m of water,
+2 s. The case is ``examples/mooring_depth_current.toml`` (544 m wire in 200 m of water,
 current 1.0 -> 0.1 m/s with depth, Breslin's drag law), 0.01-3 rad/s (up to ~4 transverse
 wavelengths along the line). Timed: the in-plane force operators (``K(i omega)``, 2 x 2)
 by each transfer method of :class:`cablebody.linear.LinearCable`; error: the largest
