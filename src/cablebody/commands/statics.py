@@ -13,6 +13,7 @@ from .common import (
     PLOT_HELP,
     CaseFileArgument,
     NetcdfOption,
+    case_name,
     check_output_file,
     check_plot_target,
     emit,
@@ -117,6 +118,6 @@ def command(
             text=lambda: format_summary(result, case_file),
             json_output=json_output,
             plot=target,
-            draw=lambda where: draw(result, where, title=str(case_file)),
+            draw=lambda where: draw(result, where, title=case_name(case_file)),
             out=out,
         )
