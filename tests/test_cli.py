@@ -203,6 +203,11 @@ def test_demo_on_two_cases_writes_the_report(tmp_path):
     assert summary["cases"] == ["hopland_LA_1.286", "towed_body"]
     expected = cb.statics(cb.load_case(EXAMPLES / "hopland_LA_1.286.toml")).summary()
     assert summary["statics"]["hopland_LA_1.286"] == expected
+    # One unit system, said in the file: every number of the statics summary has its unit.
+    numbers = [k for k, v in expected.items() if isinstance(v, float)]
+    assert {k: summary["units"][k] for k in numbers} == {
+        "top_tension": "N", "bottom_tension": "N", "top_angle": "rad", "bottom_angle": "rad",
+        "layback": "m", "depth": "m"}
     markdown = (out / "summary.md").read_text()
     (row,) = [line for line in markdown.splitlines() if line.startswith("| hopland_LA_1.286 ")]
     cells = [cell.strip() for cell in row.strip("|").split("|")]
@@ -276,3 +281,18 @@ def test_console_script_full_demo(tmp_path):
     assert set(summary["statics"]) == set(summary["cases"])
     assert len(list(out.glob("*_statics.png"))) == len(summary["cases"]) >= 9
     assert all("error" not in entry for entry in summary["statics"].values())
+    # Every number in the report has its unit in the file's "units" block.
+    numeric: set[str] = set()
+
+    def walk(value, key=None):
+        if isinstance(value, dict):
+            for name, item in value.items():
+                walk(item, name)
+        elif isinstance(value, list):
+            for item in value:
+                walk(item, key)
+        elif isinstance(value, float) and key is not None:
+            numeric.add(key)
+
+    walk({k: v for k, v in summary.items() if k != "units"})
+    assert numeric <= set(summary["units"]), numeric - set(summary["units"])

@@ -248,8 +248,11 @@ def run_demo(directory: Path, names: Sequence[str] | None = None) -> list[Sectio
     results = [section(directory, names) for section in SECTIONS]
     report = collect_report(results, names)
     markdown = report.markdown
+    from ..io.variables import summary_units
+
+    written = {**report.summary, "units": summary_units(report.summary)}
     with writing(directory / "summary.json") as path:
-        path.write_text(json.dumps(report.summary, indent=2) + "\n", encoding="utf-8")
+        path.write_text(json.dumps(written, indent=2) + "\n", encoding="utf-8")
     with writing(directory / "summary.md") as path:
         path.write_text(markdown + "\n", encoding="utf-8")
     with writing(directory / "index.html") as path:  # the same, figures embedded

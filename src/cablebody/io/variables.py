@@ -21,7 +21,7 @@ from __future__ import annotations
 from types import MappingProxyType
 from typing import NamedTuple
 
-__all__ = ["FAMILIES", "VARIABLES", "Variable"]
+__all__ = ["FAMILIES", "SUMMARY_UNITS", "VARIABLES", "Variable", "summary_units"]
 
 
 class Variable(NamedTuple):
@@ -125,3 +125,43 @@ def _stability() -> dict[str, Variable]:
 VARIABLES = MappingProxyType(
     {**_ALONG_THE_CABLE, **_SEGMENTS, **_TRANSIENT, **_FREQUENCY, **_stability()}
 )
+
+
+#: The SI unit of every number a result's ``summary()`` (the CLI's ``--json``) and the
+#: demo's ``summary.json`` give, by key (CF strings; ``"1"``: dimensionless or a count).
+#: :func:`summary_units` reads it; a key of a summary that is not here has no unit entry.
+SUMMARY_UNITS = MappingProxyType({
+    # statics
+    "top_tension": "N", "bottom_tension": "N", "top_angle": "rad", "bottom_angle": "rad",
+    "layback": "m", "depth": "m", "length_on_seabed": "m",
+    # stability
+    "real": "1/s", "imag": "1/s", "frequency_hz": "Hz", "damping_ratio": "1",
+    "critical_length": "m", "critical_speed": "m/s", "critical_frequency_hz": "Hz",
+    # frequency
+    "omega": "rad/s", "quasi_static_stiffness": "N/m", "natural_frequencies": "rad/s",
+    "heave_natural_frequency": "rad/s", "heave_sign_change": "rad/s",
+    "surge_sign_change": "rad/s", "frequencies": "1",
+    # transient
+    "final_top_tension": "N", "final_top_angle": "rad", "max_top_tension": "N",
+    "min_top_tension": "N", "settling_time": "s", "end_time": "s", "elements": "1",
+    "slack_events": "1", "statics_final_top_tension": "N", "statics_final_top_angle": "rad",
+    "vaz_patel_final_top_tension": "N", "vaz_patel_final_angle": "rad",
+})
+
+
+def summary_units(summary) -> dict[str, str]:
+    """The units of the keys found anywhere in a (nested) summary, from
+    :data:`SUMMARY_UNITS`: ``{"top_tension": "N", ...}``, sorted by key."""
+    found: set[str] = set()
+
+    def walk(value) -> None:
+        if isinstance(value, dict):
+            for key, item in value.items():
+                found.add(key)
+                walk(item)
+        elif isinstance(value, (list, tuple)):
+            for item in value:
+                walk(item)
+
+    walk(summary)
+    return {key: SUMMARY_UNITS[key] for key in sorted(found) if key in SUMMARY_UNITS}
