@@ -193,3 +193,26 @@ def test_rigid_body_checks_its_input(change, message):
     data["body"] = body
     with pytest.raises(cb.CaseError, match=message):
         case_from_dict(data, source="kite.toml")
+
+
+@pytest.mark.parametrize("model", ["light-cable", "cable"])
+def test_pendulum_on_an_extensible_line_uses_the_stretched_length(model):
+    """EA = 1000 N under about 30 N (3 % strain): sway is the string pendulum
+    ``omega^2 = T / (m l)`` with the stretched length ``l = L (1 + T/EA)`` (issue 12: the
+    light-cable model used ``L``, an error of T/EA in omega^2), and heave the axial spring
+    ``omega^2 = (EA / L) / m``. The light-cable model to 1e-10 (closed form); the full
+    model, whose light line has a little mass and drag, to 1e-4."""
+    case = _balloon_in_still_air().replace(
+        {"cable.axial_stiffness": 1000.0, "stability.model": model}
+    )
+    tension = cb.statics(case).top_tension
+    stretched = 5.0 * (1 + tension / 1000.0)
+    sway = math.sqrt(tension / (2.0 * stretched))
+    heave = math.sqrt(1000.0 / 5.0 / 2.0)
+    tolerance = 1e-10 if model == "light-cable" else 1e-4
+    lateral = [r.imag for r in stability(case).lateral if r.imag > 1e-9]
+    longitudinal = [r.imag for r in stability(case).longitudinal if r.imag > 1e-9]
+    assert min(abs(w - sway) for w in lateral) < tolerance * sway
+    assert min(abs(w - heave) for w in longitudinal) < tolerance * heave
+    # The unstretched length would be off by the strain, far outside the tolerance.
+    assert abs(math.sqrt(tension / (2.0 * 5.0)) - sway) > 100 * tolerance * sway

@@ -5,9 +5,10 @@ The cable is a straight, weightless, dragless line of length ``L`` from the fixe
 the attachment point, under the equilibrium tension ``T``. Moving its end by ``d_a`` turns
 it, so the cable force on the body changes by
 
-    dF_c = -(T / L) (d_a - (t . d_a) t)        (across the cable)
+    dF_c = -(T / l) (d_a - (t . d_a) t)        (across the cable)
 
-and along it the cable is rigid (inextensible: ``t . d_a = 0``) or a spring ``EA / L``.
+with ``l = L (1 + T/EA)`` the stretched length (``L`` if inextensible), and along it the
+cable is rigid (inextensible: ``t . d_a = 0``) or a spring ``EA / L``.
 The body's equations then close without any cable dynamics,
 
     [B(lambda) + G^T K G] q = 0 ,
@@ -76,7 +77,7 @@ class LightCableFamily:
         tension : float
             Cable tension at the body, N.
         length : float
-            Cable length, m.
+            Unstretched cable length ``L``, m.
         tangent_xz : ndarray, shape (2,)
             Cable tangent (x, z) at the body.
         axial_stiffness : float or None
@@ -85,15 +86,19 @@ class LightCableFamily:
         """
         g = body.attachment
         k = g.shape[0]
+        # Across the cable the restoring force is T over the line's *stretched* length
+        # l = L (1 + T/EA), the distance between its ends; along it a weightless elastic
+        # line is a spring EA / L (T = EA (l - L) / L, so dT/dl = EA / L).
+        stretched = length if axial_stiffness is None else length * (1 + tension / axial_stiffness)
         if k == 2:
             t = np.asarray(tangent_xz, float)
             across = np.eye(2) - np.outer(t, t)
-            stiffness = (tension / length) * across
+            stiffness = (tension / stretched) * across
             if axial_stiffness is not None:
                 stiffness = stiffness + (axial_stiffness / length) * np.outer(t, t)
         else:
             t = np.zeros(1)
-            stiffness = np.array([[tension / length]])
+            stiffness = np.array([[tension / stretched]])
         p0, p1, p2 = body.coefficients
         p0 = p0 + g.T @ stiffness @ g
         if k == 2 and axial_stiffness is None:
