@@ -216,3 +216,30 @@ def test_pendulum_on_an_extensible_line_uses_the_stretched_length(model):
     assert min(abs(w - heave) for w in longitudinal) < tolerance * heave
     # The unstretched length would be off by the strain, far outside the tolerance.
     assert abs(math.sqrt(tension / (2.0 * 5.0)) - sway) > 100 * tolerance * sway
+
+
+@pytest.mark.parametrize("model", ["light-cable", "cable"])
+def test_undamped_and_free_motions_are_neutral_not_decided_by_round_off(model):
+    """Still air, no drag: the pendulums are undamped and yaw is free (a double zero). The
+    full model finds their real parts at round-off (+2e-29, -6e-25, ...), which the sign
+    alone would call unstable or stable at random (issue 12): every root is within the
+    neutral tolerance, and each family's verdict is "neutral" (not stable, not unstable),
+    in the JSON summary too."""
+    result = stability(_balloon_in_still_air().replace({"stability.model": model}))
+    for name in ("longitudinal", "lateral"):
+        family = result.family(name)
+        assert len(family.neutral) == len(family) > 0
+        assert family.verdict == "neutral" and not family.stable
+        summary = family.summary()
+        assert summary["verdict"] == "neutral" and summary["neutral_roots"] == len(family)
+    assert result.verdict == "neutral"
+
+
+def test_a_damped_body_is_stable_or_unstable_by_its_margin():
+    """DeLaurier's kite at his test length: damped roots, well clear of the axis, so the
+    verdict is the sign of the margin (none neutral)."""
+    result = stability(cb.load_case(EXAMPLES / "delaurier_kite.toml"))
+    for name in ("longitudinal", "lateral"):
+        family = result.family(name)
+        assert not family.neutral
+        assert family.verdict == ("stable" if family.margin < 0 else "unstable")

@@ -25,7 +25,14 @@ if TYPE_CHECKING:
     from .critical import CriticalPoint
     from .problem import StabilityProblem
 
-__all__ = ["FamilyRoots", "StabilityResult", "StabilityRoot"]
+__all__ = ["NEUTRAL_RTOL", "FamilyRoots", "StabilityResult", "StabilityRoot"]
+
+#: A root within this fraction of the search region's size of the imaginary axis is
+#: neutral. The roots are polished to about 1e-12 of that size (roots/newton), so 1e-9
+#: leaves three orders of magnitude for round-off while a real damping of 1e-9 of the
+#: region's size (time constants a billion times the slowest the region looks for) is
+#: below anything the model can resolve.
+NEUTRAL_RTOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -170,13 +177,44 @@ class FamilyRoots(Sequence):
         return self.roots[0].real if self.roots else -math.inf
 
     @property
+    def neutral_tolerance(self) -> float:
+        """How close to the imaginary axis a root is neutral, 1/s: :data:`NEUTRAL_RTOL`
+        times the region's size (its largest bound), so that a free rotation found at
+        0, +1e-15 or -6e-18 gets one verdict, not one decided by round-off."""
+        bounds = (*self.region.real, *self.region.imag)
+        return NEUTRAL_RTOL * max(abs(b) for b in bounds)
+
+    def is_neutral(self, root: StabilityRoot) -> bool:
+        """``|Re lambda| <= neutral_tolerance``."""
+        return abs(root.real) <= self.neutral_tolerance
+
+    @property
+    def neutral(self) -> tuple[StabilityRoot, ...]:
+        """The roots on the imaginary axis (within :attr:`neutral_tolerance`)."""
+        return tuple(r for r in self.roots if self.is_neutral(r))
+
+    @property
+    def verdict(self) -> str:
+        """``"unstable"`` (a root grows beyond the tolerance), ``"neutral"`` (none grows,
+        some lie on the imaginary axis: a free or undamped motion), ``"stable"`` (every
+        root decays), or ``"incomplete"`` (a root counted in the region was not found)."""
+        if not self.complete:
+            return "incomplete"
+        if self.roots and self.margin > self.neutral_tolerance:
+            return "unstable"
+        return "neutral" if self.neutral else "stable"
+
+    @property
     def stable(self) -> bool:
-        """All roots found decay, and none was missed."""
-        return self.complete and self.margin < 0
+        """Every root decays (beyond :attr:`neutral_tolerance`), and none was missed."""
+        return self.verdict == "stable"
 
     def summary(self) -> dict[str, Any]:
         out: dict[str, Any] = {"roots": [r.summary() for r in self.roots]}
         out["stable"] = self.stable
+        out["verdict"] = self.verdict
+        if self.neutral:
+            out["neutral_roots"] = len(self.neutral)
         if not self.complete:
             out["complete"] = False
             out["messages"] = list(self.messages)
@@ -223,7 +261,14 @@ class StabilityResult:
 
     @property
     def stable(self) -> bool:
+        """Both families stable (every root decays)."""
         return self.longitudinal.stable and self.lateral.stable
+
+    @property
+    def verdict(self) -> str:
+        """The worse of the two families' :attr:`FamilyRoots.verdict`."""
+        order = ("stable", "neutral", "unstable", "incomplete")
+        return max(self.longitudinal.verdict, self.lateral.verdict, key=order.index)
 
     def critical_length(self, family: str = "lateral", **options) -> CriticalPoint:
         """The cable length at which ``family``'s least-damped root crosses the imaginary
