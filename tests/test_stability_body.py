@@ -243,3 +243,20 @@ def test_a_damped_body_is_stable_or_unstable_by_its_margin():
         family = result.family(name)
         assert not family.neutral
         assert family.verdict == ("stable" if family.margin < 0 else "unstable")
+
+
+def test_added_mass_given_twice_is_warned():
+    """The balloon example carries its added mass in C_X_udot, C_Z_alphadot, C_Y_betadot;
+    a [body] added_mass on top would count it twice: one warning naming both. Without the
+    overlap (the example as given), no warning."""
+    import warnings
+
+    from cablebody.stability.body import AddedMassWarning
+
+    case = cb.load_case(EXAMPLES / "tethered_balloon_stability.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", AddedMassWarning)
+        StabilityProblem.from_case(case).model("lateral")
+    doubled = case.replace({"body.added_mass": "50 kg"})
+    with pytest.warns(AddedMassWarning, match=r"50 kg.*C_X_udot, C_Z_alphadot, C_Y_betadot"):
+        StabilityProblem.from_case(doubled).model("lateral")

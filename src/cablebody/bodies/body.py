@@ -39,8 +39,12 @@ class Body(BaseModel):
     Directions: drag acts along the relative stream; lift acts upwards (+z) when positive
     (a depressor has negative lift).
 
-    ``added_mass`` (kg) is the fluid's added mass of the body, taken equal in every direction
-    of the vertical plane; only the transient uses it (the statics has no accelerations).
+    ``added_mass`` (kg) is the fluid's added mass of the body, taken equal in every
+    direction: the transient adds it to the mass in the vertical plane, and the stability
+    analysis to the mass in x, y and z (the statics has no accelerations). Acceleration
+    derivatives of the forces (``C_X_udot``, ``C_Z_alphadot``, ``C_Y_betadot``, ...) carry
+    added mass as well: give one or the other (the stability analysis warns when both are
+    given, :class:`cablebody.stability.body.AddedMassWarning`).
 
     For the stability analysis the body is also a rigid body (:mod:`cablebody.bodies.rigid`
     explains each quantity): ``inertia`` (``{ xx, yy, zz, xz }`` about the mass centre),

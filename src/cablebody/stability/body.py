@@ -32,7 +32,41 @@ from ..statics.result import StaticsResult
 from .errors import StabilityInputError
 from .families import check_family
 
-__all__ = ["FAMILY_SLOTS", "BodyEquations", "FamilyEquations", "cross", "linear_body"]
+__all__ = [
+    "FAMILY_SLOTS",
+    "AddedMassWarning",
+    "BodyEquations",
+    "FamilyEquations",
+    "cross",
+    "linear_body",
+]
+
+#: The force derivatives with respect to translational accelerations: they carry the
+#: body's added mass (``-M_a dv/dt``, bodies/derivatives.py), as ``[body] added_mass`` does.
+_TRANSLATIONAL_ACCELERATION_DERIVATIVES = (
+    "C_X_udot", "C_X_alphadot", "C_Z_udot", "C_Z_alphadot", "C_Y_betadot",
+)  # fmt: skip
+
+
+class AddedMassWarning(UserWarning):
+    """``[body] added_mass`` and acceleration derivatives both given: counted twice."""
+
+
+def _warn_if_added_mass_is_counted_twice(added: float, rigid: RigidBody) -> None:
+    import warnings
+
+    if added <= 0.0 or rigid.derivatives is None:
+        return
+    given = [name for name in _TRANSLATIONAL_ACCELERATION_DERIVATIVES
+             if getattr(rigid.derivatives, name) != 0.0]  # fmt: skip
+    if given:
+        warnings.warn(
+            f"[body] added_mass ({added:.6g} kg) is added to the mass in x, y and z, and the "
+            f"derivatives {', '.join(given)} carry added mass too: it is counted twice; give "
+            "one or the other",
+            AddedMassWarning,
+            stacklevel=2,
+        )
 
 #: The coordinates (indices into q) and cable-force components (indices into x, y, z) of
 #: each of the two families (:data:`cablebody.stability.families.FAMILIES`).
@@ -218,6 +252,7 @@ def linear_body(result: StaticsResult) -> BodyEquations:
     load2 = dvd @ pick_d + dwd @ pick_w
 
     added = body.added_mass or 0.0
+    _warn_if_added_mass_is_counted_twice(added, rigid)
     inertia = np.zeros((6, 6))
     inertia[0:3, 0:3] = (mass + added) * np.eye(3)
     inertia[3:6, 3:6] = axes @ inertia_tensor(rigid) @ axes.T
