@@ -388,3 +388,36 @@ def test_python_interface_and_dataset(tmp_path):
     amplitude, _ = result.plot(ax=Figure(), kind="raos")  # draws, writes nothing
     surge = amplitude.get_lines()[0].get_ydata()
     np.testing.assert_array_equal(surge, np.abs(result.buoy.rao[:, 0]))
+
+
+# ----------------------------------------------------------------- quasi-static band
+@pytest.mark.parametrize("tolerance", [0.05, 0.01])
+def test_quasi_static_band_of_the_taut_line_is_the_closed_form(nylon, nylon_closed_form,
+                                                               tolerance):
+    """Breslin's question for his nylon line: the static stiffness is within 5 % (1 %) of
+    the dynamic operator up to the first omega where ``|x cot x - 1|`` (surge, eq. 66, the
+    heave wave being much faster) reaches it, ``x = omega l / c``. The closed-form crossing
+    by brentq; the computed band from 200 frequencies around it (linear between them:
+    error below 1e-4 of it) and the operators (1e-6 of the closed form): to 1e-3."""
+    from scipy.optimize import brentq
+
+    surge = lambda w: abs(nylon_closed_form.normalised_rates(w)[0] - 1.0) - tolerance  # noqa: E731
+    exact = brentq(surge, 1e-4, 0.2)
+    result = frequency(nylon, omega=np.linspace(0.5 * exact, 1.5 * exact, 200), rtol=1e-10)
+    band = result.quasi_static_band(tolerance)
+    assert not band.below_range and not band.beyond_range
+    assert band.omega == pytest.approx(exact, rel=1e-3)
+    assert result.summary()["quasi_static_band"][f"{100 * tolerance:g}%"] == band.omega
+
+
+def test_quasi_static_band_outside_the_computed_frequencies_is_said(nylon):
+    """All frequencies within 5 %: the band reaches beyond the highest one computed (said
+    as such); all outside 1 %: it lies below the lowest one (None in the summary)."""
+    low = frequency(nylon, omega=[1e-4, 2e-4])
+    assert low.quasi_static_band(0.05).beyond_range
+    high = frequency(nylon, omega=[0.5, 0.6])
+    band = high.quasi_static_band(0.01)
+    assert band.below_range and band.omega is None
+    assert high.summary()["quasi_static_band"]["1%"] is None
+    with pytest.raises(cb.InputError, match="tolerance"):
+        high.quasi_static_band(1.5)

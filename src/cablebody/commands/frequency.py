@@ -42,6 +42,9 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
         f"  top tension {result.equilibrium.top_tension:.6g} N, angle "
         f"{result.equilibrium.top_angle:.5f} rad; quasi-static stiffness (N/m): "
         f"[[{static[0, 0]:.6g}, {static[0, 1]:.6g}], [{static[1, 0]:.6g}, {static[1, 1]:.6g}]]",
+        "  quasi-static stiffness within 5 % of the dynamic operator up to "
+        f"{result.quasi_static_band(0.05).describe()} (within 1 %: "
+        f"{result.quasi_static_band(0.01).describe()})",
         "  omega (rad/s)   |dX/dxdot|   |dX/dzdot|   |dZ/dxdot|   |dZ/dzdot|  (N s/m)",
     ]
     shown = np.unique(np.linspace(0, omega.size - 1, min(omega.size, 8)).round().astype(int))

@@ -9,17 +9,80 @@ import numpy as np
 
 from .._frozen import freeze_arrays
 from ..case import Case
+from ..errors import InputError
 from ..statics.result import StaticsResult
 from .coupling import BuoyResponse
 from .operators import CableOperators
 
-__all__ = ["FrequencyResult"]
+__all__ = ["QUASI_STATIC_TOLERANCES", "FrequencyResult", "QuasiStaticBand"]
 
 OPERATOR_KEYS = ("dX_dxdot", "dX_dzdot", "dZ_dxdot", "dZ_dzdot")
 
 
 def _complex(value) -> dict[str, float]:
     return {"real": float(np.real(value)), "imag": float(np.imag(value))}
+
+
+@dataclass(frozen=True)
+class QuasiStaticBand:
+    """Up to what frequency the static stiffness stands for the dynamic operator.
+
+    Breslin's conjecture is that the force operators equal the static stiffness "in the
+    wave range of practical interest"; this says where, for one line. The deviation at a
+    frequency is the largest entry of ``|K(i omega) - K0|``, each entry scaled by
+    ``sqrt(|K0_ii K0_jj|)`` (so surge and heave are each judged against their own
+    stiffness, however different the two are), ``K`` the impedance and ``K0`` its
+    ``omega -> 0`` limit.
+
+    Attributes
+    ----------
+    tolerance : float
+        The relative deviation allowed (0.05: 5 %).
+    omega : float or None
+        The first frequency at which the deviation reaches ``tolerance`` (linear between
+        the computed frequencies), rad/s; the highest computed frequency when it is never
+        reached (``beyond_range``); None when the lowest computed frequency already
+        deviates more (``below_range``).
+    beyond_range, below_range : bool
+    """
+
+    tolerance: float
+    omega: float | None
+    beyond_range: bool = False
+    below_range: bool = False
+
+    @classmethod
+    def of(cls, omega: np.ndarray, impedance: np.ndarray, static: np.ndarray,
+           tolerance: float) -> QuasiStaticBand:
+        scale = np.sqrt(np.abs(np.outer(np.diag(static), np.diag(static))))
+        scale = np.where(scale > 0, scale, np.max(np.abs(static)) or 1.0)
+        deviation = np.max(np.abs(impedance - static[None]) / scale[None], axis=(1, 2))
+        outside = np.flatnonzero(deviation >= tolerance)
+        if outside.size == 0:
+            return cls(tolerance, float(omega[-1]), beyond_range=True)
+        first = int(outside[0])
+        if first == 0:
+            return cls(tolerance, None, below_range=True)
+        low, high = deviation[first - 1], deviation[first]
+        fraction = (tolerance - low) / (high - low)
+        below, above = omega[first - 1], omega[first]
+        return cls(tolerance, float(below + fraction * (above - below)))
+
+    def summary(self) -> float | None:
+        """The limit in rad/s, or None when it lies below the computed frequencies."""
+        return self.omega
+
+    def describe(self) -> str:
+        """``"0.123 rad/s"``, ``"beyond 2 rad/s (the highest computed)"``, or ``"below ..."``."""
+        if self.below_range:
+            return "below the lowest computed frequency"
+        if self.beyond_range:
+            return f"beyond {self.omega:.4g} rad/s (the highest computed)"
+        return f"{self.omega:.4g} rad/s"
+
+
+#: The tolerances the summary reports the quasi-static band at (5 % and 1 %).
+QUASI_STATIC_TOLERANCES = (0.05, 0.01)
 
 
 @dataclass(frozen=True)
@@ -73,6 +136,20 @@ class FrequencyResult:
         """``dF/d(displacement)`` (n, 2, 2), N/m."""
         return self.cable.impedance
 
+    def quasi_static_band(self, tolerance: float = 0.05) -> QuasiStaticBand:
+        """Up to what frequency the quasi-static stiffness (what a static mooring tool
+        gives) is within ``tolerance`` of the dynamic operator (:class:`QuasiStaticBand`).
+
+        Parameters
+        ----------
+        tolerance : float
+            Relative deviation, e.g. 0.05 for 5 %.
+        """
+        if not 0 < tolerance < 1:
+            raise InputError(f"quasi_static_band: tolerance must be in (0, 1), got {tolerance!r}")
+        return QuasiStaticBand.of(self.omega, self.impedance, self.cable.static_impedance,
+                                  tolerance)
+
     def summary(self) -> dict[str, Any]:
         """The JSON of ``cablebody frequency --json``: ``{"frequencies": [...]}``."""
         entries = []
@@ -100,6 +177,15 @@ class FrequencyResult:
             },
             "drag_linearisation": self.drag,
             "frequencies": entries,
+            # rad/s (None: below the lowest computed frequency); "_beyond_range": never
+            # reached within the computed frequencies.
+            "quasi_static_band": {
+                f"{100 * t:g}%": self.quasi_static_band(t).summary()
+                for t in QUASI_STATIC_TOLERANCES
+            },
+            "quasi_static_band_beyond_range": any(
+                self.quasi_static_band(t).beyond_range for t in QUASI_STATIC_TOLERANCES
+            ),
         }
         if self.natural_frequencies is not None:
             out["natural_frequencies"] = [
