@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import settings
 from scipy.integrate import quad
 
 os.environ.setdefault("PYTHONBREAKPOINT", "0")  # MoorPy calls breakpoint() (PEERS.md)
@@ -16,6 +17,13 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 # Unit factors are memoised in a cache file (cablebody.units): keep the suite's own, away
 # from the user's, and the same for every subprocess the tests start.
 os.environ.setdefault("CABLEBODY_CACHE_DIR", tempfile.mkdtemp(prefix="cablebody-cache-"))
+
+# Property tests explore new random examples on every local run; CI (CI=true) replays a
+# fixed sequence, so that a submission is judged on the examples it was tested with and a
+# new counterexample is found by a developer, not by a landing.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 # The published reference numbers: package data, read by the demo report too (one copy).
 DATA = Path(__file__).parent.parent / "src" / "cablebody" / "data" / "reference"
