@@ -33,7 +33,6 @@ SCRIPT = Path(sys.executable).parent / "cablebody"
 TOWED = ROOT / "examples" / "hopland_HA_0.566.toml"
 TWO_POINT = ROOT / "examples" / "chain_catenary.toml"
 REPEAT = 7
-NUMBER = 300
 
 
 def wall(command: list[str]) -> tuple[float, float]:
@@ -45,16 +44,6 @@ def wall(command: list[str]) -> tuple[float, float]:
         times.append(time.perf_counter() - start)
         if done.returncode != 0:
             raise SystemExit(f"{' '.join(map(str, command))} failed: {done.stderr.strip()}")
-    return min(times), statistics.median(times)
-
-
-def per_call(call) -> tuple[float, float]:
-    times = []
-    for _ in range(REPEAT):
-        start = time.perf_counter()
-        for _ in range(NUMBER):
-            call()
-        times.append((time.perf_counter() - start) / NUMBER)
     return min(times), statistics.median(times)
 
 
@@ -78,6 +67,7 @@ def processes() -> None:
 
 
 def in_process() -> None:
+    from bench_statics_two_point import per_solve  # the same timing loop, one copy
     from moorpy.Catenary import catenary
 
     import cablebody as cb
@@ -100,9 +90,9 @@ def in_process() -> None:
                         Tol=1e-9, MaxIter=200)
 
     cb.statics(case)
-    statics_time = per_call(lambda: cb.statics(case))
-    solve_time = per_call(ours_solve)
-    moorpy_time = per_call(theirs)
+    statics_time = per_solve(lambda: cb.statics(case))
+    solve_time = per_solve(ours_solve)
+    moorpy_time = per_solve(theirs)
     title = f"in-process (two-point, {TWO_POINT.name})"
     print(f"\n{title:46s} {'min us':>8s} {'median us':>10s}")
     for name, (low, median) in {"cb.statics(case)": statics_time,

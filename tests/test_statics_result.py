@@ -1,8 +1,8 @@
 """The two-point statics result built from the closed form, without a dense profile.
 
 ``cb.statics`` of a line in still water takes its end values from the catenary's closed
-form and checks the line on its closed-form extremes (``CatenarySolution.extremes``); the
-samples along the line are computed only when read. Both must equal what the dense
+form and checks the line on its closed-form extremes (``CatenarySolution.extreme_points``);
+the samples along the line are computed only when read. Both must equal what the dense
 profile says: the end values to round-off, the extremes to the profile's own sampling.
 """
 
@@ -83,7 +83,7 @@ def test_extremes_bound_the_dense_profile(geometry):
         return
     s = np.linspace(0.0, solution.length, 20001)
     _, z, tension, _ = solution.profile(s)
-    _, z_ext, t_ext = solution.extremes()
+    _, z_ext, t_ext = np.array(solution.extreme_points()).T
     z_scale, t_scale = max(np.ptp(z), 1.0), max(tension.max(), 1.0)
     assert z_ext.min() <= z.min() + 1e-9 * z_scale and z_ext.max() >= z.max() - 1e-9 * z_scale
     assert t_ext.max() >= tension.max() - 1e-9 * t_scale

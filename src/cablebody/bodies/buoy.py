@@ -179,22 +179,8 @@ class Buoy(BaseModel):
         """A buoy from a capytaine hydrodynamic dataset (``capytaine.assemble_dataset``).
 
         A thin convenience for :func:`cablebody.io.capytaine.buoy_from_capytaine` (imported
-        when called, so this module imports no xarray); the parameters are the same.
-
-        Parameters
-        ----------
-        dataset : xarray.Dataset or path
-            A capytaine dataset, or the NetCDF file capytaine writes.
-        mass, pitch_inertia : kg, kg m^2
-        attachment : (x_c, z_c), m
-        hydrostatic : 3 x 3, optional
-            Default: the dataset's ``hydrostatic_stiffness`` if present.
-        wave_direction : rad
-            Which wave heading of the dataset (0: waves travelling towards +x).
-
-        Returns
-        -------
-        Buoy
+        when called, so this module imports no xarray): the parameters, units and errors
+        are documented there, once.
         """
         from ..io.capytaine import buoy_from_capytaine
 

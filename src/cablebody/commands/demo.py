@@ -96,6 +96,17 @@ def case_progress(index: int, total: int, name: str, analysis: str) -> Iterator[
     typer.echo(f"{outcome['status']} ({time.perf_counter() - start:.1f} s)", err=True)
 
 
+def record_failure(progress: dict, name: str, analysis: str, error: Exception,
+                   summaries: dict, failures: list[str]) -> str:
+    """A case that failed in a section: marked in its progress line, its summary entry and
+    the report's failures; returns the one-line message for the section's text."""
+    progress["status"] = "failed"
+    message = " ".join(str(error).split())
+    summaries[name] = {"error": message}
+    failures.append(f"{name}: {analysis} failed: {message}")
+    return message
+
+
 def _vaz_patel(name: str) -> tuple[float, float] | None:
     """Vaz & Patel's Table 2 ``(angle rad, top tension N)`` of a ``hopland_<cable>_<speed>``
     case, from the reference file; None for any other case."""
@@ -130,10 +141,7 @@ def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
             try:
                 result = statics(embedded_case(name))
             except CablebodyError as error:  # reported in the table; the demo goes on
-                progress["status"] = "failed"
-                message = " ".join(str(error).split())
-                summaries[name] = {"error": message}
-                failures.append(f"{name}: statics failed: {message}")
+                message = record_failure(progress, name, "statics", error, summaries, failures)
                 rows.append([name, f"failed: {message}", *[""] * (len(header) - 2)])
                 continue
             summaries[name] = result.summary()

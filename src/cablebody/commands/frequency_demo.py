@@ -20,7 +20,7 @@ __all__ = ["frequency_section"]
 def frequency_section(directory: Path, names: Sequence[str]):
     """Force operators of each embedded case with a [frequency] section."""
     from ..frequency import TautVerticalCable, frequency
-    from .demo import SectionResult, case_progress
+    from .demo import SectionResult, case_progress, record_failure
     from .figures import frequency_figures, save_figures
     from .reference import breslin_nylon
 
@@ -37,10 +37,8 @@ def frequency_section(directory: Path, names: Sequence[str]):
             try:
                 result = frequency(case)
             except CablebodyError as error:  # reported in the section; the demo goes on
-                progress["status"] = "failed"
-                message = " ".join(str(error).split())
-                summaries[name] = {"error": message}
-                failures.append(f"{name}: frequency response failed: {message}")
+                message = record_failure(progress, name, "frequency response", error, summaries,
+                                         failures)
                 lines.append(f"* {name}: failed: {message}")
                 continue
             figures += save_figures(frequency_figures(result, name), directory, name)

@@ -30,7 +30,7 @@ def stability_section(directory: Path, names: Sequence[str]):
     """Roots, lateral locus over length and critical length of each case with a rigid body."""
     from ..stability import root_locus, stability
     from ..stability.critical import critical_length
-    from .demo import SectionResult, case_progress
+    from .demo import SectionResult, case_progress, record_failure
     from .figures import save_figures, stability_figures
     from .reference import FOOT, delaurier_critical_lengths
 
@@ -49,10 +49,8 @@ def stability_section(directory: Path, names: Sequence[str]):
                 lengths = np.geomspace(*bounds, 25)
                 locus = root_locus(case, "cable.length", lengths, region=result.lateral.region)
             except CablebodyError as error:  # reported in the section; the demo goes on
-                progress["status"] = "failed"
-                message = " ".join(str(error).split())
-                summaries[name] = {"error": message}
-                failures.append(f"{name}: stability failed: {message}")
+                message = record_failure(progress, name, "stability", error, summaries,
+                                         failures)
                 lines.append(f"* {name}: failed: {message}")
                 continue
             entry = result.summary()

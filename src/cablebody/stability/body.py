@@ -55,7 +55,7 @@ class AddedMassWarning(UserWarning):
 def _warn_if_added_mass_is_counted_twice(added: float, rigid: RigidBody) -> None:
     import warnings
 
-    if added <= 0.0 or rigid.derivatives is None:
+    if added <= 0.0:
         return
     given = [name for name in _TRANSLATIONAL_ACCELERATION_DERIVATIVES
              if getattr(rigid.derivatives, name) != 0.0]  # fmt: skip

@@ -338,10 +338,6 @@ class CatenarySolution:
         phi = np.where(on_seabed, 0.0, phi_s)
         return np.vstack([x, sign * z, tension, sign * phi])
 
-    def extremes(self) -> np.ndarray:
-        """:meth:`extreme_points` as an array, shape (3, m): rows ``s``, ``z``, ``T``."""
-        return np.array(self.extreme_points()).T
-
     def extreme_points(self) -> list[tuple[float, float, float]]:
         """The points where the line's height or tension can be extreme, in closed form.
 
