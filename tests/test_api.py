@@ -33,9 +33,10 @@ VERB_CASES = {
     "statics": ("hopland_HA_0.566.toml", {}),
     "stability": ("delaurier_kite.toml", {}),
     "frequency": ("breslin_nylon_vertical.toml", {"values": [0.3, 0.9]}),
-    "transient": ("hopland_HA_accelerating_linear.toml",
-                  {"elements": 4, "end_time": 20.0, "output_interval": 10.0,
-                   "progress": False}),
+    "transient": (
+        "hopland_HA_accelerating_linear.toml",
+        {"elements": 4, "end_time": 20.0, "output_interval": 10.0, "progress": False},
+    ),
 }
 # One override per verb whose effect the result shows, and how to read it back.
 OVERRIDE = {
@@ -63,11 +64,17 @@ def results():
     kite = load("delaurier_kite.toml")
     out["critical_length"] = cb.critical_length(kite, points=6)
     out["root_locus"] = cb.root_locus(kite, "cable.length", ["1 ft", "2 ft"])
-    out["sweep"] = cb.sweep(load("hopland_HA_0.566.toml"),
-                            {"cable.length": ["200 m", "300 m"]}, analysis="statics",
-                            outputs=["top_tension"], executor="serial", progress=False)
-    out["stability_map"] = cb.stability_map(kite, ("cable.length", ["1 ft", "2 ft"]),
-                                            ("fluid.current", [9.0, 11.0]), progress=False)
+    out["sweep"] = cb.sweep(
+        load("hopland_HA_0.566.toml"),
+        {"cable.length": ["200 m", "300 m"]},
+        analysis="statics",
+        outputs=["top_tension"],
+        executor="serial",
+        progress=False,
+    )
+    out["stability_map"] = cb.stability_map(
+        kite, ("cable.length", ["1 ft", "2 ft"]), ("fluid.current", [9.0, 11.0]), progress=False
+    )
     return out
 
 
@@ -77,8 +84,9 @@ def test_verb_signature_is_the_contract(name):
     parameters = inspect.signature(verb(name)).parameters
     first, *rest = parameters.values()
     assert first.name == "case" and first.kind is inspect.Parameter.POSITIONAL_OR_KEYWORD
-    assert all(p.kind in (inspect.Parameter.KEYWORD_ONLY, inspect.Parameter.VAR_KEYWORD)
-               for p in rest), "everything after the case is keyword-only"
+    assert all(
+        p.kind in (inspect.Parameter.KEYWORD_ONLY, inspect.Parameter.VAR_KEYWORD) for p in rest
+    ), "everything after the case is keyword-only"
     assert rest[-1].kind is inspect.Parameter.VAR_KEYWORD, "overrides as **kwargs"
     if name == "statics":
         assert "equilibrium" not in parameters
@@ -117,8 +125,12 @@ def test_override_is_the_case_with_that_setting(name):
 @pytest.mark.parametrize("name", sorted(VERB_CASES))
 def test_bad_override_value_is_a_one_line_input_error(name):
     file, _ = VERB_CASES[name]
-    field = {"statics": "points", "stability": "segments", "frequency": "count",
-             "transient": "elements"}[name]
+    field = {
+        "statics": "points",
+        "stability": "segments",
+        "frequency": "count",
+        "transient": "elements",
+    }[name]
     with pytest.raises(cb.InputError) as caught:
         verb(name)(load(file), **{field: -3})
     assert field in str(caught.value) and "\n" not in str(caught.value)
@@ -144,13 +156,16 @@ def test_a_given_equilibrium_is_used_and_not_solved_again(name, monkeypatch, res
         raise AssertionError("the statics was solved again")
 
     for module in list(sys.modules.values()):
-        if getattr(module, "__name__", "").startswith("cablebody.") and \
-                getattr(module, "statics", None) is cb.statics.__wrapped__:
+        if (
+            getattr(module, "__name__", "").startswith("cablebody.")
+            and getattr(module, "statics", None) is cb.statics.__wrapped__
+        ):
             monkeypatch.setattr(module, "statics", refuse)
     again = verb(name)(case, equilibrium=solved, **settings)
     expected = results[name].summary()
-    assert json.dumps(again.summary(), sort_keys=True, default=str) == \
-        json.dumps(expected, sort_keys=True, default=str)
+    assert json.dumps(again.summary(), sort_keys=True, default=str) == json.dumps(
+        expected, sort_keys=True, default=str
+    )
 
 
 def test_equilibrium_may_differ_in_the_settings():
@@ -163,8 +178,16 @@ def test_equilibrium_may_differ_in_the_settings():
 
 
 # ------------------------------------------------------------------------------ results
-RESULT_KINDS = ["statics", "stability", "frequency", "transient", "critical_length",
-                "root_locus", "sweep", "stability_map"]
+RESULT_KINDS = [
+    "statics",
+    "stability",
+    "frequency",
+    "transient",
+    "critical_length",
+    "root_locus",
+    "sweep",
+    "stability_map",
+]
 
 
 @pytest.mark.parametrize("kind", RESULT_KINDS)
@@ -186,8 +209,7 @@ def test_dataset_has_units_and_long_names(kind, results):
 
 
 @pytest.mark.parametrize("kind", RESULT_KINDS)
-def test_plot_returns_matplotlib_objects_and_writes_nothing(kind, results, tmp_path,
-                                                            monkeypatch):
+def test_plot_returns_matplotlib_objects_and_writes_nothing(kind, results, tmp_path, monkeypatch):
     import matplotlib.pyplot as plt
     from matplotlib.artist import Artist
     from matplotlib.figure import Figure
@@ -199,8 +221,11 @@ def test_plot_returns_matplotlib_objects_and_writes_nothing(kind, results, tmp_p
 
     monkeypatch.setattr(Figure, "savefig", no_writing)
     drawn = results[kind].plot()
-    objects = list(np.ravel(np.asarray(drawn, dtype=object))) if not isinstance(
-        drawn, Artist) else [drawn]
+    objects = (
+        list(np.ravel(np.asarray(drawn, dtype=object)))
+        if not isinstance(drawn, Artist)
+        else [drawn]
+    )
     assert objects and all(isinstance(o, Artist) for o in objects), type(drawn)
     assert list(tmp_path.iterdir()) == []
     plt.close("all")
@@ -249,8 +274,12 @@ def _error_classes():
         if not getattr(module, "__name__", "").startswith("cablebody"):
             continue
         for value in vars(module).values():
-            if isinstance(value, type) and issubclass(value, Exception) and \
-                    not issubclass(value, Warning) and value.__module__.startswith("cablebody"):
+            if (
+                isinstance(value, type)
+                and issubclass(value, Exception)
+                and not issubclass(value, Warning)
+                and value.__module__.startswith("cablebody")
+            ):
                 seen.add(value)
     return sorted(seen, key=lambda c: (c.__module__, c.__name__))
 
@@ -259,8 +288,11 @@ def _error_classes():
 def test_every_error_is_in_one_branch_of_the_tree(error):
     if error is errors.CablebodyError:
         return  # the root
-    branches = [b for b in (errors.InputError, errors.NoAnswerError, errors.NumericalError)
-                if issubclass(error, b)]
+    branches = [
+        b
+        for b in (errors.InputError, errors.NoAnswerError, errors.NumericalError)
+        if issubclass(error, b)
+    ]
     assert len(branches) == 1, f"{error.__name__} is in {branches}"
 
 
@@ -283,18 +315,60 @@ def test_input_errors_are_value_errors_and_case_errors_are_input_errors():
 def test_all_is_complete_and_every_name_resolves():
     for name in cb.__all__:
         assert getattr(cb, name) is not None, name
-    verbs = {"statics", "stability", "frequency", "transient", "sweep", "critical_length",
-             "critical_speed", "root_locus", "stability_map", "load_case"}
-    results = {"StaticsResult", "StabilityResult", "FrequencyResult", "TransientResult",
-               "CriticalPoint", "RootLocus", "StabilityMap", "SweepResult"}
-    tree = {"CablebodyError", "InputError", "NoAnswerError", "NumericalError", "CaseError",
-            "StaticsError", "StabilityError", "LinearisationError", "TransientError",
-            "SlackCableError", "NotApplicableError", "UnknownOptionError"}
+    verbs = {
+        "statics",
+        "stability",
+        "frequency",
+        "transient",
+        "sweep",
+        "critical_length",
+        "critical_speed",
+        "root_locus",
+        "stability_map",
+        "load_case",
+    }
+    results = {
+        "StaticsResult",
+        "StabilityResult",
+        "FrequencyResult",
+        "TransientResult",
+        "CriticalPoint",
+        "RootLocus",
+        "StabilityMap",
+        "SweepResult",
+    }
+    tree = {
+        "CablebodyError",
+        "InputError",
+        "NoAnswerError",
+        "NumericalError",
+        "CaseError",
+        "StaticsError",
+        "StabilityError",
+        "LinearisationError",
+        "TransientError",
+        "SlackCableError",
+        "NotApplicableError",
+        "UnknownOptionError",
+    }
     assert verbs | results | tree <= set(cb.__all__)
 
 
-@pytest.mark.parametrize("package", ["statics", "stability", "frequency", "transient", "sweep",
-                                     "linear", "io", "bodies", "loads", "plotting"])
+@pytest.mark.parametrize(
+    "package",
+    [
+        "statics",
+        "stability",
+        "frequency",
+        "transient",
+        "sweep",
+        "linear",
+        "io",
+        "bodies",
+        "loads",
+        "plotting",
+    ],
+)
 def test_every_subpackage_all_resolves(package):
     import importlib
 
@@ -306,8 +380,10 @@ def test_every_subpackage_all_resolves(package):
 @pytest.mark.parametrize("name", ["statics", "stability", "frequency", "transient", "sweep"])
 def test_verb_survives_the_import_of_its_package(name):
     """``import cablebody.statics.catenary`` must not replace the verb ``cb.statics``."""
-    code = (f"import cablebody as cb, cablebody.{name}.result as _r, cablebody.{name}\n"
-            f"assert callable(cb.{name}), cb.{name}\n")
+    code = (
+        f"import cablebody as cb, cablebody.{name}.result as _r, cablebody.{name}\n"
+        f"assert callable(cb.{name}), cb.{name}\n"
+    )
     code = code.replace(f"cablebody.{name}.result as _r, ", "") if name == "sweep" else code
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
@@ -316,11 +392,13 @@ def test_verb_survives_the_import_of_its_package(name):
 def test_import_cablebody_loads_no_heavy_library():
     """Start-up: ``import cablebody`` (and its first look-ups) pull in none of scipy,
     pint, xarray, matplotlib or pydantic; they load when an analysis needs them."""
-    code = ("import sys, cablebody as cb\n"
-            "cb.__all__; cb.CablebodyError; cb.InputError\n"
-            "heavy = [m for m in ('scipy', 'pint', 'xarray', 'matplotlib', 'pydantic', 'numpy')"
-            " if m in sys.modules]\n"
-            "print(','.join(heavy))\n")
+    code = (
+        "import sys, cablebody as cb\n"
+        "cb.__all__; cb.CablebodyError; cb.InputError\n"
+        "heavy = [m for m in ('scipy', 'pint', 'xarray', 'matplotlib', 'pydantic', 'numpy')"
+        " if m in sys.modules]\n"
+        "print(','.join(heavy))\n"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == ""
@@ -332,9 +410,11 @@ def test_a_case_file_loads_without_pint_once_its_units_are_known(tmp_path):
     numbers (bit for bit)."""
     env = {"CABLEBODY_CACHE_DIR": str(tmp_path / "cache"), "PATH": ""}
     case = EXAMPLES / "hopland_HA_0.566.toml"
-    code = ("import sys, cablebody as cb\n"
-            f"case = cb.load_case({str(case)!r})\n"
-            "print('pint' in sys.modules, repr(case.cable.diameter), repr(case.tow.speed))\n")
+    code = (
+        "import sys, cablebody as cb\n"
+        f"case = cb.load_case({str(case)!r})\n"
+        "print('pint' in sys.modules, repr(case.cable.diameter), repr(case.tow.speed))\n"
+    )
     first = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     second = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert first.returncode == 0 and second.returncode == 0, first.stderr + second.stderr

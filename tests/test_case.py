@@ -140,13 +140,21 @@ def test_weight_in_water_derived_from_mass_and_diameter():
     assert props.weight_in_fluid == pytest.approx(30 * 9.81 - 1025 * 9.81 * math.pi * 0.01 / 4)
 
 
-@pytest.mark.parametrize("anchor", ['["-200 m"]', '["-200 m", "-80 m", "0 m"]'])
-def test_point_with_wrong_number_of_coordinates(tmp_path, anchor):
+@pytest.mark.parametrize(
+    ("anchor", "message"),
+    [
+        ('["-200 m"]', r"ends\.anchor: expected a point \[x, z\] or \[x, y, z\]"),
+        ('["-200 m", "1 m", "-80 m", "0 m"]', r"ends\.anchor: expected a point \[x, z\] or"),
+        ('["-200 m", "0 m", "-80 m"]', r"ends: 'anchor' has 3 coordinates and 'fairlead' 2"),
+    ],
+)
+def test_point_with_wrong_number_of_coordinates(tmp_path, anchor, message):
+    """A point is [x, z] or [x, y, z], and both ends of a line are given alike."""
     path = tmp_path / "point.toml"
     path.write_text(
         TOWED.split("[tow]")[0] + f'[ends]\nanchor = {anchor}\nfairlead = ["0 m", "-2 m"]\n'
     )
-    with pytest.raises(cb.CaseError, match=r"ends\.anchor: expected a point \[x, z\]"):
+    with pytest.raises(cb.CaseError, match=message):
         cb.load_case(path)
 
 
@@ -188,7 +196,7 @@ def _with_current(table: str) -> str:
             "the 'depth' and 'speed' lists differ in length (2 levels, 3 speeds)",
         ),
         (
-            '{ z = [0, -50, 10], speed = [0.5, 0.2, 0.1] }',
+            "{ z = [0, -50, 10], speed = [0.5, 0.2, 0.1] }",
             "the 'z' levels must be in order",
         ),
         (
@@ -283,8 +291,10 @@ def test_absurd_magnitudes_are_refused_with_the_plausible_range(tmp_path, old, n
 def test_catenary_method_on_a_towed_case_is_refused(tmp_path):
     """b43: statics.method = "catenary" was silently replaced by shooting."""
     message = _load_error(tmp_path, TOWED + '\n[statics]\nmethod = "catenary"\n')
-    assert f"{tmp_path / 'bad.toml'}: statics.method: 'catenary' solves lines between two " \
+    assert (
+        f"{tmp_path / 'bad.toml'}: statics.method: 'catenary' solves lines between two "
         "points ([ends]) only" in message
+    )
     assert "towed" in message
 
 

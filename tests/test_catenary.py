@@ -518,8 +518,10 @@ def test_pile_up_message_gives_the_longest_feasible_line(compliance):
     below that length the line solves, just above it is refused (1e-6 either side: far
     beyond the solve's 1e-12 tolerance)."""
     span, height, weight = 200.0, 78.0, 300.0
-    leg = height if compliance == 0 else (math.sqrt(1 + 2 * compliance * weight * height) - 1) / (
-        compliance * weight
+    leg = (
+        height
+        if compliance == 0
+        else (math.sqrt(1 + 2 * compliance * weight * height) - 1) / (compliance * weight)
     )
     longest = span + leg
     with pytest.raises(NoEquilibriumError, match="pile up") as info:
@@ -530,8 +532,9 @@ def test_pile_up_message_gives_the_longest_feasible_line(compliance):
     )
     assert fits.length_on_seabed > 0
     with pytest.raises(NoEquilibriumError, match="pile up"):
-        solve_catenary(span, height, longest * (1 + 1e-6), weight, compliance=compliance,
-                       seabed=True)
+        solve_catenary(
+            span, height, longest * (1 + 1e-6), weight, compliance=compliance, seabed=True
+        )
 
 
 def test_taut_inextensible_message_tells_the_two_lengths_apart():

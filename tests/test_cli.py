@@ -206,8 +206,13 @@ def test_demo_on_two_cases_writes_the_report(tmp_path):
     # One unit system, said in the file: every number of the statics summary has its unit.
     numbers = [k for k, v in expected.items() if isinstance(v, float)]
     assert {k: summary["units"][k] for k in numbers} == {
-        "top_tension": "N", "bottom_tension": "N", "top_angle": "rad", "bottom_angle": "rad",
-        "layback": "m", "depth": "m"}
+        "top_tension": "N",
+        "bottom_tension": "N",
+        "top_angle": "rad",
+        "bottom_angle": "rad",
+        "layback": "m",
+        "depth": "m",
+    }
     markdown = (out / "summary.md").read_text()
     (row,) = [line for line in markdown.splitlines() if line.startswith("| hopland_LA_1.286 ")]
     cells = [cell.strip() for cell in row.strip("|").split("|")]

@@ -60,8 +60,9 @@ def test_unknown_figure_format_is_one_line_before_any_work(command, tmp_path):
 
 @pytest.mark.parametrize("command", ["stability", "frequency", "transient"])
 def test_a_figure_file_for_a_command_of_several_figures_asks_for_a_folder(command, tmp_path):
-    one_line(run(command, tmp_path / "no_case.toml", "--plot", tmp_path / "x.png"), 2,
-             "give a folder")
+    one_line(
+        run(command, tmp_path / "no_case.toml", "--plot", tmp_path / "x.png"), 2, "give a folder"
+    )
 
 
 @pytest.mark.parametrize("command", [*ANALYSES, "sweep"])
@@ -86,8 +87,14 @@ def test_out_in_a_missing_folder_is_refused_by_every_command(command, tmp_path):
 def test_unwritable_checkpoint_is_one_line_before_any_work(tmp_path):
     if not Path("/proc").is_dir():
         pytest.skip("needs /proc")
-    result = run("sweep", EXAMPLES / "sweep_towed_statics.toml", "--checkpoint", UNWRITABLE,
-                 "--out", tmp_path / "x.nc")
+    result = run(
+        "sweep",
+        EXAMPLES / "sweep_towed_statics.toml",
+        "--checkpoint",
+        UNWRITABLE,
+        "--out",
+        tmp_path / "x.nc",
+    )
     one_line(result, 2, "--checkpoint", "cannot write")
     assert not (tmp_path / "x.nc").exists()
 
@@ -141,8 +148,13 @@ def test_sweep_line_plot_draws_one_line_per_value_of_the_second_parameter(tmp_pa
     from cablebody.plotting.sweep import plot_sweep
 
     case = cb.load_case(HA)
-    result = cb.sweep(case, {"cable.length": ["200 m", "300 m"], "tow.speed": [0.5, 1.0, 1.5]},
-                      outputs=["top_tension"], executor="serial", progress=False)
+    result = cb.sweep(
+        case,
+        {"cable.length": ["200 m", "300 m"], "tow.speed": [0.5, 1.0, 1.5]},
+        outputs=["top_tension"],
+        executor="serial",
+        progress=False,
+    )
     ax = plot_sweep(result.dataset)
     lines = [line for line in ax.get_lines() if line.get_label() != "failed"]
     assert len(lines) == 3
@@ -150,7 +162,10 @@ def test_sweep_line_plot_draws_one_line_per_value_of_the_second_parameter(tmp_pa
         np.testing.assert_array_equal(line.get_xdata(), [200.0, 300.0])
         np.testing.assert_array_equal(line.get_ydata(), result["top_tension"].values[:, k])
     assert [t.get_text() for t in ax.get_legend().get_texts()] == [
-        "tow.speed = 0.5 m/s", "tow.speed = 1 m/s", "tow.speed = 1.5 m/s"]
+        "tow.speed = 0.5 m/s",
+        "tow.speed = 1 m/s",
+        "tow.speed = 1.5 m/s",
+    ]
     assert ax.get_xlabel() == "cable.length (m)"
 
 
@@ -186,8 +201,13 @@ def test_a_sweep_that_fails_before_any_point_leaves_no_checkpoint(tmp_path):
 
     folder = tmp_path / "map2.points"
     with pytest.raises(CaseError, match="cannot reach"):
-        cb.sweep(cb.load_case(HA), {"cable.length": [200.0, 300.0]}, executor=Unreachable(),
-                 checkpoint=folder, progress=False)
+        cb.sweep(
+            cb.load_case(HA),
+            {"cable.length": [200.0, 300.0]},
+            executor=Unreachable(),
+            checkpoint=folder,
+            progress=False,
+        )
     assert not folder.exists()
 
 
@@ -197,8 +217,13 @@ def test_checkpoint_that_cannot_be_made_is_refused_at_the_start(tmp_path):
     blocker = tmp_path / "a file"
     blocker.write_text("")
     with pytest.raises(CaseError, match="cannot make the checkpoint folder"):
-        cb.sweep(cb.load_case(HA), {"cable.length": [200.0]}, executor="serial",
-                 checkpoint=blocker / "cp", progress=False)
+        cb.sweep(
+            cb.load_case(HA),
+            {"cable.length": [200.0]},
+            executor="serial",
+            checkpoint=blocker / "cp",
+            progress=False,
+        )
 
 
 def test_a_sweep_over_three_parameters_refuses_plot_before_any_work(tmp_path):
@@ -214,8 +239,14 @@ def test_a_sweep_over_three_parameters_refuses_plot_before_any_work(tmp_path):
 def kite_map():
     case = cb.load_case(KITE)
     grid = {"cable.length": [0.3, 0.45, 0.6, 0.9], "fluid.current": [3.0, 9.0, 12.0]}
-    return cb.sweep(case, grid, "stability", ["damping_ratio_lateral", "stable_lateral"],
-                    executor="serial", progress=False).dataset
+    return cb.sweep(
+        case,
+        grid,
+        "stability",
+        ["damping_ratio_lateral", "stable_lateral"],
+        executor="serial",
+        progress=False,
+    ).dataset
 
 
 def test_stability_map_colours_are_centred_on_neutral_with_unstable_red(kite_map):
@@ -261,7 +292,8 @@ def test_stability_map_hatches_exactly_the_unstable_cells(kite_map):
         i = int(np.argmin(np.abs(corners[0, :, 0] - x0)))
         j = int(np.argmin(np.abs(corners[:, 0, 1] - y0)))
         assert (x0, y0, x1, y1) == pytest.approx(
-            (corners[0, i, 0], corners[j, 0, 1], corners[0, i + 1, 0], corners[j + 1, 0, 1]))
+            (corners[0, i, 0], corners[j, 0, 1], corners[0, i + 1, 0], corners[j + 1, 0, 1])
+        )
         found.add((i, j))
     assert found == expected
 
@@ -312,8 +344,9 @@ def test_examples_command_copies_and_lists(tmp_path):
 
 def test_a_copied_example_sweep_runs_where_it_was_copied(tmp_path):
     run("examples", tmp_path)
-    result = run("sweep", tmp_path / "sweep_towed_speed_points.toml", "--executor", "serial",
-                 "--json")
+    result = run(
+        "sweep", tmp_path / "sweep_towed_speed_points.toml", "--executor", "serial", "--json"
+    )
     assert result.exit_code == 0, result.output
     with xr.open_dataset(tmp_path / "sweep_towed_speed_points.nc", engine="scipy") as dataset:
         assert dataset["error"].size == json.loads(result.stdout)["points"]
@@ -323,8 +356,11 @@ def test_a_copied_example_sweep_runs_where_it_was_copied(tmp_path):
 def test_warnings_are_one_line_naming_the_file(tmp_path):
     """The review: AboveSurfaceWarning printed in raw ``warnings`` form with a source line."""
     path = tmp_path / "soft.toml"
-    path.write_text(HA.read_text().replace('diameter = "33.2 mm"',
-                                           'diameter = "33.2 mm"\naxial_stiffness = "1e3 N"'))
+    path.write_text(
+        HA.read_text().replace(
+            'diameter = "33.2 mm"', 'diameter = "33.2 mm"\naxial_stiffness = "1e3 N"'
+        )
+    )
     result = run("statics", path)
     assert result.exit_code == 0, result.output
     (line,) = result.stderr.splitlines()
@@ -341,8 +377,15 @@ def test_one_line_warnings_joins_the_lines(capsys):
 
 @pytest.mark.parametrize(
     ("value", "text"),
-    [(4840.760115, "4840.76"), (125.33214, "125.332"), (0.0, "0"), (1e300, "1.00000e+300"),
-     (-2.5e-7, "-2.50000e-07"), (float("nan"), "nan"), (123456789.0, "123456789")],
+    [
+        (4840.760115, "4840.76"),
+        (125.33214, "125.332"),
+        (0.0, "0"),
+        (1e300, "1.00000e+300"),
+        (-2.5e-7, "-2.50000e-07"),
+        (float("nan"), "nan"),
+        (123456789.0, "123456789"),
+    ],
 )
 def test_summaries_use_significant_digits(value, text):
     """The review: a 1e300 m cable printed 300-digit numbers (``%.2f``)."""

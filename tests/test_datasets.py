@@ -27,8 +27,17 @@ from cablebody.stability.critical import CriticalPoint
 from cablebody.sweep import ANALYSES, sweep
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
-KINDS = ("statics", "segments", "stability", "locus", "critical", "map", "frequency",
-         "transient", "sweep")
+KINDS = (
+    "statics",
+    "segments",
+    "stability",
+    "locus",
+    "critical",
+    "map",
+    "frequency",
+    "transient",
+    "sweep",
+)
 
 
 # --------------------------------------------------------------------------- the results
@@ -52,15 +61,26 @@ def results(kite) -> dict:
         # 3 m/s cannot hold the kite up: a failed value among good ones.
         "locus": root_locus(kite, "fluid.current", [3.0, 9.0, 12.0]),
         "critical": CriticalPoint(
-            "cable.length", "lateral", 0.61, complex(0.0, 4.2), True,
-            np.array([0.3, 0.6, 0.9]), np.array([-0.5, -0.1, 0.2]),
+            "cable.length",
+            "lateral",
+            0.61,
+            complex(0.0, 4.2),
+            True,
+            np.array([0.3, 0.6, 0.9]),
+            np.array([-0.5, -0.1, 0.2]),
         ),
-        "map": stability_map(kite, ("cable.length", [0.4, 0.6]), ("fluid.current", [3.0, 9.0]),
-                             progress=False),
+        "map": stability_map(
+            kite, ("cable.length", [0.4, 0.6]), ("fluid.current", [3.0, 9.0]), progress=False
+        ),
         "frequency": cb.frequency(buoy, omega=[0.3, 0.8]),
         "transient": cb.transient(transient_case, progress=False),
-        "sweep": sweep(towed, {"cable.length": ["200 m", "300 m"], "tow.speed": [0.5, 1.0]},
-                       outputs=["top_tension", "layback"], executor="serial", progress=False),
+        "sweep": sweep(
+            towed,
+            {"cable.length": ["200 m", "300 m"], "tow.speed": [0.5, 1.0]},
+            outputs=["top_tension", "layback"],
+            executor="serial",
+            progress=False,
+        ),
     }
 
 
@@ -76,8 +96,9 @@ def _declared(kind: str, dataset: xr.Dataset) -> dict[str, str]:
     declared = {path: None for path in dataset.attrs.get("parameters", "").split()}
     if kind == "sweep":
         outputs = ANALYSES[dataset.attrs["analysis"]].outputs
-        declared.update({name: outputs[name].units for name in dataset.data_vars
-                         if name in outputs})
+        declared.update(
+            {name: outputs[name].units for name in dataset.data_vars if name in outputs}
+        )
     return declared
 
 
@@ -124,9 +145,16 @@ COMPLEX = {
     "stability": ["longitudinal_growth_rate", "lateral_growth_rate"],
     "locus": ["longitudinal_growth_rate", "lateral_growth_rate"],
     "critical": ["lateral_critical_growth_rate"],
-    "frequency": ["force_velocity", "force_displacement", "lateral_force_displacement",
-                  "dynamic_top_tension", "dynamic_tension", "dynamic_angle", "rao",
-                  "top_tension_per_wave"],
+    "frequency": [
+        "force_velocity",
+        "force_displacement",
+        "lateral_force_displacement",
+        "dynamic_top_tension",
+        "dynamic_tension",
+        "dynamic_angle",
+        "rao",
+        "top_tension_per_wave",
+    ],
 }
 
 
@@ -150,7 +178,7 @@ def test_stability_dataset_holds_the_roots(results, datasets):
     roots = results["stability"].lateral.growth_rates
     values = datasets["stability"]["lateral_growth_rate"].values
     np.testing.assert_array_equal(values[: len(roots)], roots)
-    assert np.isnan(values[len(roots):].real).all() and np.isnan(values[len(roots):].imag).all()
+    assert np.isnan(values[len(roots) :].real).all() and np.isnan(values[len(roots) :].imag).all()
 
 
 def test_a_failed_locus_value_is_nan_with_its_message(results, datasets):
@@ -159,8 +187,9 @@ def test_a_failed_locus_value_is_nan_with_its_message(results, datasets):
     growth = dataset["lateral_growth_rate"].values[0]
     assert np.isnan(growth.real).all() and np.isnan(growth.imag).all()
     assert np.isnan(dataset["lateral_margin"].values[0])
-    np.testing.assert_array_equal(dataset["lateral_margin"].values[1:],
-                                  results["locus"].margins("lateral")[1:])
+    np.testing.assert_array_equal(
+        dataset["lateral_margin"].values[1:], results["locus"].margins("lateral")[1:]
+    )
 
 
 # --------------------------------------------------------------------------- files
@@ -176,8 +205,7 @@ def test_netcdf_round_trip_restores_the_dataset_bit_for_bit(datasets, kind, tmp_
 
 
 @pytest.mark.parametrize("kind", sorted(COMPLEX))
-def test_the_file_stores_complex_variables_as_real_and_imaginary_parts(datasets, kind,
-                                                                       tmp_path):
+def test_the_file_stores_complex_variables_as_real_and_imaginary_parts(datasets, kind, tmp_path):
     dataset = datasets[kind]
     path = write_netcdf(dataset, tmp_path / f"{kind}.nc")
     with xr.open_dataset(path, engine="scipy") as raw:
@@ -218,8 +246,16 @@ def test_missing_natural_frequencies_are_nan(results):
 
 
 def test_a_critical_point_without_a_crossing_is_nan():
-    point = CriticalPoint("cable.length", "lateral", None, None, False,
-                          np.array([0.3, 0.6]), np.array([-0.5, -0.1]), ("stable",))
+    point = CriticalPoint(
+        "cable.length",
+        "lateral",
+        None,
+        None,
+        False,
+        np.array([0.3, 0.6]),
+        np.array([-0.5, -0.1]),
+        ("stable",),
+    )
     dataset = point.to_dataset()
     assert math.isnan(dataset.attrs["critical_value"])
     assert math.isnan(dataset.attrs["critical_frequency_hz"])
@@ -246,11 +282,20 @@ def test_critical_value_result_gives_a_dataset(kite):
 
 # --------------------------------------------------------------------------- values
 ARRAY_FIELDS = [
-    ("statics", "x"), ("statics", "tension"), ("statics", "arc_length"),
-    ("segments", "mean_tension"), ("critical", "margins"), ("critical", "values"),
-    ("locus", "values"), ("frequency", "natural_frequencies"),
-    ("frequency", "cable.impedance"), ("frequency", "cable.omega"), ("frequency", "buoy.rao"),
-    ("transient", "time"), ("transient", "tension"), ("transient", "x"),
+    ("statics", "x"),
+    ("statics", "tension"),
+    ("statics", "arc_length"),
+    ("segments", "mean_tension"),
+    ("critical", "margins"),
+    ("critical", "values"),
+    ("locus", "values"),
+    ("frequency", "natural_frequencies"),
+    ("frequency", "cable.impedance"),
+    ("frequency", "cable.omega"),
+    ("frequency", "buoy.rao"),
+    ("transient", "time"),
+    ("transient", "tension"),
+    ("transient", "x"),
 ]
 
 

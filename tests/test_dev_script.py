@@ -13,8 +13,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.mark.parametrize("arguments", [[], ["nonsense"]], ids=["no argument", "unknown"])
 def test_dev_prints_usage_and_installs_nothing(arguments):
-    done = subprocess.run(["bash", str(ROOT / "dev"), *arguments], capture_output=True,
-                          text=True, cwd=ROOT)
+    done = subprocess.run(
+        ["bash", str(ROOT / "dev"), *arguments], capture_output=True, text=True, cwd=ROOT
+    )
     assert done.returncode == 2
     assert done.stderr.startswith("usage: ./dev demo")
     for command in ("test", "demo", "lint", "bench", "docs"):
@@ -23,6 +24,7 @@ def test_dev_prints_usage_and_installs_nothing(arguments):
 
 
 def test_dev_help_is_the_usage_on_stdout():
-    done = subprocess.run(["bash", str(ROOT / "dev"), "--help"], capture_output=True,
-                          text=True, cwd=ROOT)
+    done = subprocess.run(
+        ["bash", str(ROOT / "dev"), "--help"], capture_output=True, text=True, cwd=ROOT
+    )
     assert done.returncode == 0 and done.stdout.startswith("usage: ./dev demo")

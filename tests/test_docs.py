@@ -35,8 +35,15 @@ def test_guide_page_examples_run(page, tmp_path, monkeypatch):
 
 
 def test_every_analysis_has_a_guide_page_with_an_example():
-    for name in ("statics", "stability", "frequency", "transient", "sweep", "contract",
-                 "case_files"):
+    for name in (
+        "statics",
+        "stability",
+        "frequency",
+        "transient",
+        "sweep",
+        "contract",
+        "case_files",
+    ):
         page = GUIDE / f"{name}.md"
         assert page.is_file(), page
         assert python_blocks(page), f"{page.name} has no runnable example"

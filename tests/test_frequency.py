@@ -392,8 +392,7 @@ def test_python_interface_and_dataset(tmp_path):
 
 # ----------------------------------------------------------------- quasi-static band
 @pytest.mark.parametrize("tolerance", [0.05, 0.01])
-def test_quasi_static_band_of_the_taut_line_is_the_closed_form(nylon, nylon_closed_form,
-                                                               tolerance):
+def test_quasi_static_band_of_the_taut_line_is_the_closed_form(nylon, nylon_closed_form, tolerance):
     """Breslin's question for his nylon line: the static stiffness is within 5 % (1 %) of
     the dynamic operator up to the first omega where ``|x cot x - 1|`` (surge, eq. 66, the
     heave wave being much faster) reaches it, ``x = omega l / c``. The closed-form crossing

@@ -163,8 +163,7 @@ def test_sweep_result_html():
 
 def test_a_named_case_is_named_in_the_title(towed):
     """A case with a name (duck-typed: the Case model has no name field today)."""
-    named = SimpleNamespace(name="Hopland HA", configuration=towed.configuration,
-                            cable=towed.cable)
+    named = SimpleNamespace(name="Hopland HA", configuration=towed.configuration, cable=towed.cable)
     assert case_label(named) == "Hopland HA (towed)"
 
 

@@ -78,16 +78,23 @@ def test_a_capytaine_netcdf_file_reads_as_the_dataset(tmp_path):
     path = tmp_path / "hydrodynamics.nc"
     as_capytaine_file(capytaine_like(), path)
     from_file = buoy_from_capytaine(path, mass=10.0, pitch_inertia=5.0, attachment=(0.0, -1.0))
-    from_string = buoy_from_capytaine(str(path), mass=10.0, pitch_inertia=5.0,
-                                      attachment=(0.0, -1.0))
-    in_memory = buoy_from_capytaine(capytaine_like(), mass=10.0, pitch_inertia=5.0,
-                                    attachment=(0.0, -1.0))
+    from_string = buoy_from_capytaine(
+        str(path), mass=10.0, pitch_inertia=5.0, attachment=(0.0, -1.0)
+    )
+    in_memory = buoy_from_capytaine(
+        capytaine_like(), mass=10.0, pitch_inertia=5.0, attachment=(0.0, -1.0)
+    )
     assert from_file == in_memory == from_string
 
 
 def test_the_wave_heading_and_a_given_stiffness_are_used():
-    buoy = buoy_from_capytaine(capytaine_like(), mass=1.0, pitch_inertia=1.0,
-                               hydrostatic=np.eye(3), wave_direction=np.pi / 2)
+    buoy = buoy_from_capytaine(
+        capytaine_like(),
+        mass=1.0,
+        pitch_inertia=1.0,
+        hydrostatic=np.eye(3),
+        wave_direction=np.pi / 2,
+    )
     omega, *_ = expected_tables()
     _, _, c, f = buoy.matrices(omega)
     order = np.argsort(OMEGA)

@@ -26,9 +26,7 @@ from conftest import EXAMPLES, load_scale, net_force_on_cable
 
 EXAMPLE_FILES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("sweep_"))
 SMALL = st.floats(-1e-3, 1e-3, allow_nan=False)
-PERTURBED = settings(
-    max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow]
-)
+PERTURBED = settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 def _moved(value: float, fraction: float) -> float:
@@ -67,9 +65,7 @@ def _solve_and_check(case: cb.Case) -> None:
         # The ends where the moved case puts them (1e-8 of the length: the solver's 1e-9
         # acceptance on each coordinate, with margin for the dense output's interpolation).
         assert (result.x[0], result.z[0]) == pytest.approx(case.ends.anchor, abs=1e-8 * length)
-        assert (result.x[-1], result.z[-1]) == pytest.approx(
-            case.ends.fairlead, abs=1e-8 * length
-        )
+        assert (result.x[-1], result.z[-1]) == pytest.approx(case.ends.fairlead, abs=1e-8 * length)
     # Balanced to 1e-8 of the load scale, as the other property tests ask.
     assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)
 

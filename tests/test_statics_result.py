@@ -20,12 +20,19 @@ from cablebody.statics.catenary import solve_catenary
 
 
 def line(anchor, fairlead, length, weight, ea=None, seabed=None):
-    cable = {"length": length, "diameter": 0.05, "weight_in_air": abs(weight) + 100.0,
-             "weight_in_water": weight}
+    cable = {
+        "length": length,
+        "diameter": 0.05,
+        "weight_in_air": abs(weight) + 100.0,
+        "weight_in_water": weight,
+    }
     if ea is not None:
         cable["axial_stiffness"] = ea
-    data = {"fluid": {"density": 1025.0, "gravity": 9.81}, "cable": cable,
-            "ends": {"anchor": anchor, "fairlead": fairlead}}
+    data = {
+        "fluid": {"density": 1025.0, "gravity": 9.81},
+        "cable": cable,
+        "ends": {"anchor": anchor, "fairlead": fairlead},
+    }
     if seabed is not None:
         data["seabed"] = {"friction": seabed}
     return cb.Case.model_validate(data)
@@ -33,11 +40,11 @@ def line(anchor, fairlead, length, weight, ea=None, seabed=None):
 
 LINES = st.tuples(
     st.floats(-400.0, 400.0).filter(lambda v: abs(v) > 1.0),  # span (either side: mirror)
-    st.floats(-150.0, 150.0),                                  # height
-    st.floats(1.01, 2.0),                                      # slack: length / chord
-    st.sampled_from([800.0, -300.0, 50.0]),                    # weight in water, N/m
-    st.sampled_from([None, 1e7, 1e9]),                         # EA, N
-    st.sampled_from([None, 0.0, 0.5]),                         # seabed friction
+    st.floats(-150.0, 150.0),  # height
+    st.floats(1.01, 2.0),  # slack: length / chord
+    st.sampled_from([800.0, -300.0, 50.0]),  # weight in water, N/m
+    st.sampled_from([None, 1e7, 1e9]),  # EA, N
+    st.sampled_from([None, 0.0, 0.5]),  # seabed friction
 )
 
 
@@ -62,8 +69,10 @@ def test_end_values_are_the_dense_profiles_ends(geometry):
     scale = np.array([length, length, max(result.top_tension, result.bottom_tension), 1.0])
     assert np.all(np.abs(result.ends - dense) <= 1e-9 * scale[:, None])
     # And the lazily built samples are the profile at the arc lengths.
-    np.testing.assert_array_equal(np.vstack([result.x, result.z, result.tension, result.angle]),
-                                  result.profile(result.arc_length))
+    np.testing.assert_array_equal(
+        np.vstack([result.x, result.z, result.tension, result.angle]),
+        result.profile(result.arc_length),
+    )
 
 
 @settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -76,9 +85,15 @@ def test_extremes_bound_the_dense_profile(geometry):
     seabed = friction is not None and height > 1.0 and weight > 0
     chord = float(np.hypot(span, height))
     try:
-        solution = solve_catenary(abs(span), height, slack * chord, weight,
-                                  compliance=0.0 if ea is None else 1.0 / ea, seabed=seabed,
-                                  friction=friction if seabed else 0.0)
+        solution = solve_catenary(
+            abs(span),
+            height,
+            slack * chord,
+            weight,
+            compliance=0.0 if ea is None else 1.0 / ea,
+            seabed=seabed,
+            friction=friction if seabed else 0.0,
+        )
     except cb.StaticsError:
         return
     s = np.linspace(0.0, solution.length, 20001)

@@ -40,6 +40,7 @@ def kite():
 
 # --- a test analysis whose runs leave a trace (to count what was computed) ---------------
 
+
 def _traced_statics(case, options):
     """The statics, writing the point's length to ``options["log"]`` (one line per run);
     raises KeyboardInterrupt at ``options["interrupt_at"]`` (an interrupt mid-sweep)."""
@@ -56,7 +57,9 @@ def _top_tension(result, options):
 
 
 TRACED = Analysis(
-    "statics", _traced_statics, {"top_tension": Output(_top_tension, "N", "top tension")},
+    "statics",
+    _traced_statics,
+    {"top_tension": Output(_top_tension, "N", "top tension")},
     ANALYSES["statics"].failures,
 )
 
@@ -67,9 +70,11 @@ def _log_lengths(path: Path) -> list[float]:
 
 # --- grids, units and outputs ------------------------------------------------------------
 
+
 def test_grid_dataset_has_one_dimension_per_parameter_with_units(towed):
-    dataset = sweep(towed, GRID, outputs=["top_tension", "layback"], executor="serial",
-                    progress=False)
+    dataset = sweep(
+        towed, GRID, outputs=["top_tension", "layback"], executor="serial", progress=False
+    )
     assert dataset["top_tension"].dims == ("cable.length", "tow.speed")
     assert dataset["top_tension"].shape == (2, 3)
     # "2 knot" = 1852/3600 m/s (definition of the knot).
@@ -80,8 +85,9 @@ def test_grid_dataset_has_one_dimension_per_parameter_with_units(towed):
     assert dataset["layback"].attrs["units"] == "m"
 
 
-@pytest.mark.parametrize("output", ["top_tension", "top_angle", "layback", "depth",
-                                    "bottom_tension"])
+@pytest.mark.parametrize(
+    "output", ["top_tension", "top_angle", "layback", "depth", "bottom_tension"]
+)
 def test_statics_outputs_are_the_single_solve(towed, output):
     dataset = sweep(towed, GRID, outputs=[output], executor="serial", progress=False)
     single = cb.statics(towed.replace({"cable.length": "300 m", "tow.speed": "1 m/s"}))
@@ -89,8 +95,10 @@ def test_statics_outputs_are_the_single_solve(towed, output):
 
 
 def test_explicit_points_use_a_point_dimension(towed):
-    points = [{"cable.length": "200 m", "tow.speed": 0.5}, {"cable.length": 300.0,
-                                                            "tow.speed": "1.235 m/s"}]
+    points = [
+        {"cable.length": "200 m", "tow.speed": 0.5},
+        {"cable.length": 300.0, "tow.speed": "1.235 m/s"},
+    ]
     dataset = sweep(towed, points, outputs=["top_tension"], executor="serial", progress=False)
     assert dataset["top_tension"].dims == ("point",)
     np.testing.assert_array_equal(dataset["cable.length"].values, [200.0, 300.0])
@@ -100,8 +108,9 @@ def test_explicit_points_use_a_point_dimension(towed):
 
 def test_stability_outputs_match_the_single_analysis(kite):
     outputs = ["real_lateral", "imag_lateral", "damping_ratio_lateral", "stable_lateral"]
-    dataset = sweep(kite, {"cable.length": [0.4, 0.6]}, "stability", outputs,
-                    executor="serial", progress=False)
+    dataset = sweep(
+        kite, {"cable.length": [0.4, 0.6]}, "stability", outputs, executor="serial", progress=False
+    )
     root = cb.stability(kite.replace({"cable.length": 0.6}), modes=False).lateral
     lead = root.least_damped
     assert dataset["real_lateral"].values[1] == lead.real
@@ -112,9 +121,15 @@ def test_stability_outputs_match_the_single_analysis(kite):
 
 def test_frequency_output_at_a_named_frequency():
     case = cb.load_case(EXAMPLES / "chain_mooring_current.toml")
-    dataset = sweep(case, {"cable.length": [case.cable.length]}, "frequency",
-                    ["dX_dxdot_real", "dZ_dzdot_abs"], options={"frequency": "0.5 rad/s"},
-                    executor="serial", progress=False)
+    dataset = sweep(
+        case,
+        {"cable.length": [case.cable.length]},
+        "frequency",
+        ["dX_dxdot_real", "dZ_dzdot_abs"],
+        options={"frequency": "0.5 rad/s"},
+        executor="serial",
+        progress=False,
+    )
     single = cb.frequency(case, omega=[0.5]).velocity_operators[0]
     assert dataset["dX_dxdot_real"].values[0] == single[0, 0].real
     assert dataset["dZ_dzdot_abs"].values[0] == abs(single[1, 1])
@@ -124,8 +139,9 @@ def test_transient_outputs_are_the_single_simulation():
     case = cb.load_case(EXAMPLES / "hopland_HA_accelerating_linear.toml").replace(
         {"simulation.elements": 5, "simulation.end_time": "200 s"}
     )
-    dataset = sweep(case, {"cable.length": ["300 m"]}, "transient", executor="serial",
-                    progress=False)
+    dataset = sweep(
+        case, {"cable.length": ["300 m"]}, "transient", executor="serial", progress=False
+    )
     summary = cb.transient(case.replace({"cable.length": "300 m"}), progress=False).summary()
     for name in ("max_top_tension", "min_top_tension", "final_top_tension", "settling_time"):
         assert dataset[name].values[0] == summary[name]
@@ -134,9 +150,14 @@ def test_transient_outputs_are_the_single_simulation():
 def test_stability_map_plot_marks_unstable_and_failed_points(kite):
     from cablebody.plotting.sweep import plot_sweep
 
-    result = sweep(kite, {"cable.length": [0.4, 0.6, 0.9], "fluid.current": [3.0, 9.0, 12.0]},
-                   "stability", ["damping_ratio_lateral", "stable_lateral"],
-                   executor="serial", progress=False)
+    result = sweep(
+        kite,
+        {"cable.length": [0.4, 0.6, 0.9], "fluid.current": [3.0, 9.0, 12.0]},
+        "stability",
+        ["damping_ratio_lateral", "stable_lateral"],
+        executor="serial",
+        progress=False,
+    )
     ax = plot_sweep(result.dataset)
     assert ax.get_xlabel() == "cable.length (m)" and ax.get_ylabel() == "fluid.current (m/s)"
     assert any(line.get_label() == "failed" for line in ax.get_lines())
@@ -154,9 +175,16 @@ def test_every_analysis_has_outputs_with_units():
 
 # --- failures ----------------------------------------------------------------------------
 
+
 def test_a_failing_point_is_nan_with_its_message_and_the_sweep_goes_on(kite, capsys):
-    dataset = sweep(kite, {"fluid.current": [3.0, 9.0]}, "stability", ["real_lateral"],
-                    executor="serial", progress=True)
+    dataset = sweep(
+        kite,
+        {"fluid.current": [3.0, 9.0]},
+        "stability",
+        ["real_lateral"],
+        executor="serial",
+        progress=True,
+    )
     assert math.isnan(dataset["real_lateral"].values[0])
     assert "nothing holds the cable up" in dataset["error"].values[0]
     assert np.isfinite(dataset["real_lateral"].values[1]) and dataset["error"].values[1] == ""
@@ -180,16 +208,23 @@ def test_a_failing_point_is_nan_with_its_message_and_the_sweep_goes_on(kite, cap
         ({"cable.length": [300.0]}, "statix", None, "not one of"),
     ],
 )
-def test_bad_sweeps_fail_before_any_work(towed, tmp_path, parameters, analysis, outputs,
-                                         message):
+def test_bad_sweeps_fail_before_any_work(towed, tmp_path, parameters, analysis, outputs, message):
     log = tmp_path / "log"
     with pytest.raises(cb.CaseError, match=message):
-        sweep(towed, parameters, analysis, outputs, options={"log": log}, executor="serial",
-              progress=False)
+        sweep(
+            towed,
+            parameters,
+            analysis,
+            outputs,
+            options={"log": log},
+            executor="serial",
+            progress=False,
+        )
     assert not log.exists()
 
 
 # --- executors ---------------------------------------------------------------------------
+
 
 def test_serial_and_processes_are_bit_identical(towed):
     serial = sweep(towed, GRID, executor="serial", progress=False)
@@ -208,31 +243,59 @@ def test_stability_map_runs_on_the_sweep_executors(kite):
 
 # --- checkpoints and resume --------------------------------------------------------------
 
+
 def test_interrupted_sweep_resumes_computing_only_the_rest(towed, tmp_path):
     lengths = [100.0, 150.0, 200.0, 250.0, 300.0]
     log, folder = tmp_path / "runs.log", tmp_path / "points"
     options = {"log": str(log), "interrupt_at": 250.0}
     with pytest.raises(KeyboardInterrupt):
-        sweep(towed, {"cable.length": lengths}, TRACED, options=options, executor="serial",
-              checkpoint=folder, progress=False)
+        sweep(
+            towed,
+            {"cable.length": lengths},
+            TRACED,
+            options=options,
+            executor="serial",
+            checkpoint=folder,
+            progress=False,
+        )
     assert sorted(Checkpoint(folder).records()) == [0, 1, 2]
     assert _log_lengths(log) == [100.0, 150.0, 200.0]
     # The same sweep without --resume refuses to overwrite what was computed.
     with pytest.raises(cb.CaseError, match="--resume"):
-        sweep(towed, {"cable.length": lengths}, TRACED, options=options, executor="serial",
-              checkpoint=folder, progress=False)
+        sweep(
+            towed,
+            {"cable.length": lengths},
+            TRACED,
+            options=options,
+            executor="serial",
+            checkpoint=folder,
+            progress=False,
+        )
     options["interrupt_at"] = None  # a different option: the checkpoint must not match
     with pytest.raises(cb.CaseError, match="different sweep"):
-        sweep(towed, {"cable.length": lengths}, TRACED, options=options, executor="serial",
-              checkpoint=folder, resume=True, progress=False)
+        sweep(
+            towed,
+            {"cable.length": lengths},
+            TRACED,
+            options=options,
+            executor="serial",
+            checkpoint=folder,
+            resume=True,
+            progress=False,
+        )
     options["interrupt_at"] = 250.0
     # Resume on processes: only the two missing points run.
     dataset = _resume_without_interrupt(towed, lengths, options, folder)
     assert sorted(_log_lengths(log)) == [100.0, 150.0, 200.0, 250.0, 300.0]
-    reference = sweep(towed, {"cable.length": lengths}, "statics", ["top_tension"],
-                      executor="serial", progress=False)
-    np.testing.assert_array_equal(dataset["top_tension"].values,
-                                  reference["top_tension"].values)
+    reference = sweep(
+        towed,
+        {"cable.length": lengths},
+        "statics",
+        ["top_tension"],
+        executor="serial",
+        progress=False,
+    )
+    np.testing.assert_array_equal(dataset["top_tension"].values, reference["top_tension"].values)
 
 
 def _resume_without_interrupt(towed, lengths, options, folder):
@@ -240,9 +303,17 @@ def _resume_without_interrupt(towed, lengths, options, folder):
     disarmed = Analysis("statics", _disarmed, TRACED.outputs, TRACED.failures)
     manifest = json.loads((folder / "sweep.json").read_text())
     assert manifest["points"] == len(lengths)
-    return sweep(towed, {"cable.length": lengths}, disarmed, options=options,
-                 executor="processes", workers=2, checkpoint=folder, resume=True,
-                 progress=False)
+    return sweep(
+        towed,
+        {"cable.length": lengths},
+        disarmed,
+        options=options,
+        executor="processes",
+        workers=2,
+        checkpoint=folder,
+        resume=True,
+        progress=False,
+    )
 
 
 def _disarmed(case, options):
@@ -266,16 +337,29 @@ def test_a_killed_worker_loses_no_point_and_records_none_twice(towed, tmp_path):
     lengths = [100.0 + 20.0 * k for k in range(12)]
     log, folder = tmp_path / "runs.log", tmp_path / "points"
     options = {"log": str(log), "die_at": 200.0, "marker": str(tmp_path / "died")}
-    dataset = sweep(towed, {"cable.length": lengths}, DIES_ONCE, options=options,
-                    executor="processes", workers=2, chunk=1, checkpoint=folder,
-                    progress=False)
+    dataset = sweep(
+        towed,
+        {"cable.length": lengths},
+        DIES_ONCE,
+        options=options,
+        executor="processes",
+        workers=2,
+        chunk=1,
+        checkpoint=folder,
+        progress=False,
+    )
     assert (tmp_path / "died").exists()  # the worker was killed
     assert sorted(Checkpoint(folder).records()) == list(range(12))
     assert len(list((folder / "points").glob("*.json"))) == 12
-    reference = sweep(towed, {"cable.length": lengths}, "statics", ["top_tension"],
-                      executor="serial", progress=False)
-    np.testing.assert_array_equal(dataset["top_tension"].values,
-                                  reference["top_tension"].values)
+    reference = sweep(
+        towed,
+        {"cable.length": lengths},
+        "statics",
+        ["top_tension"],
+        executor="serial",
+        progress=False,
+    )
+    np.testing.assert_array_equal(dataset["top_tension"].values, reference["top_tension"].values)
     # Every point ran to completion at least once; only those in flight when the pool
     # broke (at most two per worker) ran again.
     runs = _log_lengths(log)
@@ -284,6 +368,7 @@ def test_a_killed_worker_loses_no_point_and_records_none_twice(towed, tmp_path):
 
 
 # --- the command line --------------------------------------------------------------------
+
 
 def _sweep_file(tmp_path: Path, body: str) -> Path:
     path = tmp_path / "sweep.toml"
@@ -379,8 +464,7 @@ def test_ctrl_c_on_the_command_line_then_resume(tmp_path):
     points = tmp_path / "map.points" / "points"
     script = Path(sys.executable).parent / "cablebody"  # the console script
     command = [str(script), "sweep", str(path), "--json"]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     while process.poll() is None and not (points.is_dir() and any(points.glob("*.json"))):
         time.sleep(0.05)
     process.send_signal(signal.SIGINT)
@@ -389,8 +473,9 @@ def test_ctrl_c_on_the_command_line_then_resume(tmp_path):
     assert "--resume" in err
     kept = {p.name: p.stat().st_mtime_ns for p in points.glob("*.json")}
     assert 0 < len(kept) < 120
-    resumed = subprocess.run([*command, "--resume", "--keep-checkpoint"], capture_output=True,
-                             text=True)
+    resumed = subprocess.run(
+        [*command, "--resume", "--keep-checkpoint"], capture_output=True, text=True
+    )
     assert resumed.returncode == 0, resumed.stderr
     assert len(list(points.glob("*.json"))) == 120
     for name, mtime in kept.items():

@@ -24,8 +24,9 @@ EXAMPLES = Path(__file__).parent.parent / "examples"
 
 @pytest.fixture(scope="module")
 def cluster():
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as local:
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as local:
         yield local
 
 
@@ -38,8 +39,9 @@ def test_dask_statics_sweep_is_bit_identical_to_serial_and_processes(cluster, to
     grid = {"cable.length": ["200 m", "300 m", "400 m"], "tow.speed": [0.5, 1.0, "2 knot"]}
     serial = sweep(towed, grid, executor="serial", progress=False)
     processes = sweep(towed, grid, executor="processes", workers=2, progress=False)
-    dask = sweep(towed, grid, executor="dask", address=cluster.scheduler_address, chunk=1,
-                 progress=False)
+    dask = sweep(
+        towed, grid, executor="dask", address=cluster.scheduler_address, chunk=1, progress=False
+    )
     xr.testing.assert_identical(serial.dataset, processes.dataset)
     xr.testing.assert_identical(serial.dataset, dask.dataset)
 
@@ -49,8 +51,9 @@ def test_dask_stability_sweep_with_a_failing_point_is_identical(cluster):
     grid = {"cable.length": [0.4, 0.6], "fluid.current": [3.0, 12.0]}  # 3 m/s fails
     outputs = ["real_lateral", "damping_ratio_lateral", "stable_lateral"]
     serial = sweep(kite, grid, "stability", outputs, executor="serial", progress=False)
-    dask = sweep(kite, grid, "stability", outputs, address=cluster.scheduler_address,
-                 progress=False)
+    dask = sweep(
+        kite, grid, "stability", outputs, address=cluster.scheduler_address, progress=False
+    )
     xr.testing.assert_identical(serial.dataset, dask.dataset)
     assert np.isnan(dask["real_lateral"].values[:, 0]).all()
     assert all(dask["error"].values[:, 0])
@@ -74,20 +77,33 @@ def _top_tension(result, options):
 
 
 def test_a_killed_dask_worker_loses_no_point(cluster, towed, tmp_path):
-    dies_once = Analysis("statics", _dies_once, {"top_tension": _output()},
-                         ANALYSES["statics"].failures)
+    dies_once = Analysis(
+        "statics", _dies_once, {"top_tension": _output()}, ANALYSES["statics"].failures
+    )
     lengths = [100.0 + 25.0 * k for k in range(10)]
     log, folder = tmp_path / "runs.log", tmp_path / "points"
     options = {"log": str(log), "die_at": 200.0, "marker": str(tmp_path / "died")}
-    dataset = sweep(towed, {"cable.length": lengths}, dies_once, options=options,
-                    address=cluster.scheduler_address, chunk=1, checkpoint=folder,
-                    progress=False)
+    dataset = sweep(
+        towed,
+        {"cable.length": lengths},
+        dies_once,
+        options=options,
+        address=cluster.scheduler_address,
+        chunk=1,
+        checkpoint=folder,
+        progress=False,
+    )
     assert (tmp_path / "died").exists()
     assert sorted(Checkpoint(folder).records()) == list(range(10))
-    reference = sweep(towed, {"cable.length": lengths}, "statics", ["top_tension"],
-                      executor="serial", progress=False)
-    np.testing.assert_array_equal(dataset["top_tension"].values,
-                                  reference["top_tension"].values)
+    reference = sweep(
+        towed,
+        {"cable.length": lengths},
+        "statics",
+        ["top_tension"],
+        executor="serial",
+        progress=False,
+    )
+    np.testing.assert_array_equal(dataset["top_tension"].values, reference["top_tension"].values)
     # Every point ran to completion; the scheduler reran the lost point and any result held
     # in the dead worker's memory that had not been gathered yet.
     runs = [float(v) for v in log.read_text().split()]

@@ -19,11 +19,16 @@ GUARD = 'if __name__ == "__main__":'
 def script(executor: str, guarded: str) -> str:
     """A sweep script: ``guarded`` is "none" (no guard), "outside" (a guard, but the sweep
     before it) or "inside"."""
-    start = 'import multiprocessing\nmultiprocessing.set_start_method("spawn", force=True)\n' \
-        if executor == "processes" else ""
-    call = (f"import cablebody as cb\ncase = cb.load_case({str(HA)!r})\n"
-            f"ds = cb.sweep(case, {{'cable.length': [200.0, 300.0]}}, executor={executor!r}, "
-            "workers=1, progress=False)\nprint('done', ds['top_tension'].values.size)\n")
+    start = (
+        'import multiprocessing\nmultiprocessing.set_start_method("spawn", force=True)\n'
+        if executor == "processes"
+        else ""
+    )
+    call = (
+        f"import cablebody as cb\ncase = cb.load_case({str(HA)!r})\n"
+        f"ds = cb.sweep(case, {{'cable.length': [200.0, 300.0]}}, executor={executor!r}, "
+        "workers=1, progress=False)\nprint('done', ds['top_tension'].values.size)\n"
+    )
     if guarded == "none":
         return start + call
     if guarded == "outside":
@@ -35,8 +40,7 @@ def script(executor: str, guarded: str) -> str:
 def run_script(tmp_path, text: str) -> subprocess.CompletedProcess:
     path = tmp_path / "plain.py"
     path.write_text(text)
-    return subprocess.run([sys.executable, str(path)], capture_output=True, text=True,
-                          cwd=tmp_path)
+    return subprocess.run([sys.executable, str(path)], capture_output=True, text=True, cwd=tmp_path)
 
 
 @pytest.mark.parametrize("executor", ["dask", "processes"])

@@ -31,23 +31,32 @@ HA_CABLE = {
 
 
 def towed(speed=0.566, body=None, current=0.0, cable=HA_CABLE) -> cb.Case:
-    data = {"fluid": {"density": 1025.0, "current": current}, "cable": cable,
-            "tow": {"speed": speed}}
+    data = {
+        "fluid": {"density": 1025.0, "current": current},
+        "cable": cable,
+        "tow": {"speed": speed},
+    }
     if body is not None:
         data["body"] = body
     return case_from_dict(data)
 
 
 SHEARED = {"depth": [0.0, 100.0, 400.0], "speed": [0.3, 0.1, 0.0]}
-BODY = {"mass": 400.0, "volume": 0.1, "drag_coefficient": 0.8, "reference_area": 0.3,
-        "lift_coefficient": -0.4, "added_mass": 150.0}
+BODY = {
+    "mass": 400.0,
+    "volume": 0.1,
+    "drag_coefficient": 0.8,
+    "reference_area": 0.3,
+    "lift_coefficient": -0.4,
+    "added_mass": 150.0,
+}
 CASES = {
     "HA": towed(),
-    "HA-accelerating": towed({"profile": "linear", "initial": 0.566, "final": 1.235,
-                              "duration": 120}),
+    "HA-accelerating": towed(
+        {"profile": "linear", "initial": 0.566, "final": 1.235, "duration": 120}
+    ),
     "body-in-shear": towed(1.0, body=BODY, current=SHEARED),
-    "hoerner": towed(1.0, cable={**HA_CABLE, "drag": {"law": "hoerner", "C_a0": 0.035,
-                                                      "K": 1.15}}),
+    "hoerner": towed(1.0, cable={**HA_CABLE, "drag": {"law": "hoerner", "C_a0": 0.035, "K": 1.15}}),
 }
 
 
@@ -73,8 +82,9 @@ def dense_dynamics(case: cb.Case, t: float, angle: np.ndarray, rate: np.ndarray)
         mid_v = 0.5 * (velocity[e] + velocity[e + 1])
         mid_z = 0.5 * (nodes[e, 1] + nodes[e + 1, 1])
         water = np.array([float(fluid.current_at(mid_z)), 0.0]) - mid_v
-        f_t, f_n = case.cable.drag.loads(fluid.density, props.diameter,
-                                         water @ tangents[e], water @ normals[e])
+        f_t, f_n = case.cable.drag.loads(
+            fluid.density, props.diameter, water @ tangents[e], water @ normals[e]
+        )
         weight = np.array([0.0, length * props.weight_in_fluid])
         loads[e] = length * (f_t * tangents[e] + f_n * normals[e]) - weight
     masses = []
@@ -82,13 +92,16 @@ def dense_dynamics(case: cb.Case, t: float, angle: np.ndarray, rate: np.ndarray)
     for q in range(1, n + 1):
         adjacent = [q - 1] + ([q] if q < n else [])
         mass = sum(0.5 * props.mass_per_length * length * np.eye(2) for _ in adjacent)
-        mass = mass + sum(0.5 * props.added_mass_per_length * length
-                          * np.outer(normals[e], normals[e]) for e in adjacent)
+        mass = mass + sum(
+            0.5 * props.added_mass_per_length * length * np.outer(normals[e], normals[e])
+            for e in adjacent
+        )
         force = sum(0.5 * loads[e] for e in adjacent)
         if q == n and case.body is not None:
             body = case.body
-            mass = mass + (body.weight_in_air(fluid.gravity) / fluid.gravity
-                           + (body.added_mass or 0.0)) * np.eye(2)
+            mass = mass + (
+                body.weight_in_air(fluid.gravity) / fluid.gravity + (body.added_mass or 0.0)
+            ) * np.eye(2)
             stream = np.array([float(fluid.current_at(nodes[n, 1])), 0.0]) - velocity[n]
             w = np.linalg.norm(stream)
             q_area = 0.5 * fluid.density * body.reference_area * w * w
@@ -115,16 +128,18 @@ def dense_dynamics(case: cb.Case, t: float, angle: np.ndarray, rate: np.ndarray)
     for e in range(n):
         row = 2 * n + e
         if e >= 1:
-            matrix[row, 2 * (e - 1): 2 * e] = tangents[e]
-        matrix[row, 2 * e: 2 * e + 2] = -tangents[e]
+            matrix[row, 2 * (e - 1) : 2 * e] = tangents[e]
+        matrix[row, 2 * e : 2 * e + 2] = -tangents[e]
         rhs[row] = -length * rate[e] ** 2 - (tangents[e, 0] * accel if e == 0 else 0.0)
     solution = np.linalg.solve(matrix, rhs)
     node_accel = np.vstack([[accel, 0.0], solution[: 2 * n].reshape(n, 2)])
-    tension = solution[2 * n:]
-    angular = np.array([normals[e] @ (node_accel[e] - node_accel[e + 1]) / length
-                        for e in range(n)])
+    tension = solution[2 * n :]
+    angular = np.array(
+        [normals[e] @ (node_accel[e] - node_accel[e + 1]) / length for e in range(n)]
+    )
     top_mass = 0.5 * props.mass_per_length * length * np.eye(2) + 0.5 * (
-        props.added_mass_per_length * length * np.outer(normals[0], normals[0]))
+        props.added_mass_per_length * length * np.outer(normals[0], normals[0])
+    )
     pull = top_mass @ node_accel[0] + tension[0] * tangents[0] - 0.5 * loads[0]
     return angular, tension, pull
 
@@ -142,8 +157,9 @@ def test_dynamics_match_a_dense_solve(name, n):
     angular, tension, pull = dense_dynamics(case, 90.0, angle, rate)
     scale = np.max(np.abs(tension))
     np.testing.assert_allclose(got.tension[:, 0], tension, rtol=1e-10, atol=1e-12 * scale)
-    np.testing.assert_allclose(got.angular_acceleration[:, 0], angular, rtol=1e-9,
-                               atol=1e-12 * np.max(np.abs(angular)))
+    np.testing.assert_allclose(
+        got.angular_acceleration[:, 0], angular, rtol=1e-9, atol=1e-12 * np.max(np.abs(angular))
+    )
     np.testing.assert_allclose([got.top_force_x[0], got.top_force_z[0]], pull, rtol=1e-10)
 
 
@@ -158,16 +174,18 @@ def test_tension_solver_matches_a_dense_solve(n, columns):
     got = solve_link_tensions(diagonal, off, rhs)
     for k in range(columns):
         dense = np.diag(diagonal[:, k]) + np.diag(off[:, k], 1) + np.diag(off[:, k], -1)
-        np.testing.assert_allclose(got[:, k], np.linalg.solve(dense, rhs[:, k]), rtol=1e-12,
-                                   atol=1e-12)
+        np.testing.assert_allclose(
+            got[:, k], np.linalg.solve(dense, rhs[:, k]), rtol=1e-12, atol=1e-12
+        )
 
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_vectorised_and_single_states_agree(name):
     model = LinkedElementModel.from_case(CASES[name], 6)
     rng = np.random.default_rng(0)
-    states = np.vstack([0.9 + 0.2 * rng.standard_normal((6, 4)),
-                        0.01 * rng.standard_normal((6, 4))])
+    states = np.vstack(
+        [0.9 + 0.2 * rng.standard_normal((6, 4)), 0.01 * rng.standard_normal((6, 4))]
+    )
     together = model.rhs(100.0, states)
     apart = np.column_stack([model.rhs(100.0, states[:, k].copy()) for k in range(4)])
     np.testing.assert_allclose(together, apart, rtol=1e-13, atol=1e-15)
@@ -182,19 +200,25 @@ def test_jacobian_matches_central_differences(name):
     state = np.concatenate([0.9 + 0.2 * rng.standard_normal(5), 0.02 * rng.standard_normal(5)])
     jacobian = model.jacobian(100.0, state)
     step = 1e-5
-    central = np.column_stack([
-        (model.rhs(100.0, state + step * unit) - model.rhs(100.0, state - step * unit))
-        / (2 * step)
-        for unit in np.eye(state.size)
-    ])
+    central = np.column_stack(
+        [
+            (model.rhs(100.0, state + step * unit) - model.rhs(100.0, state - step * unit))
+            / (2 * step)
+            for unit in np.eye(state.size)
+        ]
+    )
     np.testing.assert_allclose(jacobian, central, atol=1e-5 * np.abs(central).max())
 
 
 def critical_angle(case: cb.Case, speed: float) -> float:
     """Vaz & Patel eq. 13a: cos(theta) = sqrt(1 + (H/V)^4/4) - (H/V)^2/2."""
     props = case.cable.properties(case.fluid.density, case.fluid.gravity)
-    ratio = 2 * props.weight_in_fluid / (
-        case.fluid.density * case.cable.drag.normal * props.diameter) / speed**2
+    ratio = (
+        2
+        * props.weight_in_fluid
+        / (case.fluid.density * case.cable.drag.normal * props.diameter)
+        / speed**2
+    )
     return math.acos(math.sqrt(1 + ratio**2 / 4) - ratio / 2)
 
 
@@ -203,8 +227,7 @@ def critical_angle(case: cb.Case, speed: float) -> float:
 def test_straight_tow_is_the_exact_discrete_equilibrium(n, speed):
     """No tangential drag, uniform stream: every element at eq. 13a's angle, and the ship
     pulls with L w' sin(theta), for any n (1e-12; rounding grows like n)."""
-    case = towed(speed, cable={**HA_CABLE, "drag": {"law": "normal-tangential",
-                                                      "normal": 1.649}})
+    case = towed(speed, cable={**HA_CABLE, "drag": {"law": "normal-tangential", "normal": 1.649}})
     model = LinkedElementModel.from_case(case, n)
     steady = discrete_equilibrium(model, speed, statics_seed(case, n))
     theta = critical_angle(case, speed)

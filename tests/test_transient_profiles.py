@@ -36,9 +36,7 @@ PROFILES = {
     "parabolic": ParabolicRamp(initial=V0, final=VF, start=START, duration=DURATION),
     "decelerating": ParabolicRamp(initial=1.286, final=0.514, start=0.0, duration=60.0),
     "table": TableSpeed(time=(0.0, 30.0, 90.0, 200.0), speed=(0.5, 0.6, 1.2, 1.3)),
-    "function": FunctionSpeed(
-        function=lambda t: 1.0 + 0.2 * math.sin(0.05 * t), derivative=None
-    ),
+    "function": FunctionSpeed(function=lambda t: 1.0 + 0.2 * math.sin(0.05 * t), derivative=None),
 }
 
 
@@ -92,8 +90,7 @@ def test_distance_is_the_integral_of_the_speed(name):
     for end in (0.0, 45.0, 100.0, 250.0, 600.0):
         edges = sorted({0.0, end, *(k for k in profile.breakpoints if 0 < k < end)})
         expected = sum(
-            quad(profile.speed, a, b, epsabs=0, epsrel=1e-13)[0]
-            for a, b in pairwise(edges)
+            quad(profile.speed, a, b, epsabs=0, epsrel=1e-13)[0] for a, b in pairwise(edges)
         )
         assert profile.distance(end) == pytest.approx(expected, rel=1e-10, abs=1e-12)
 
@@ -144,12 +141,26 @@ def ha_case(speed, **extra) -> cb.Case:
 @pytest.mark.parametrize(
     "speed, kind",
     [
-        ({"profile": "linear", "initial": "1.1 knot", "final": "2.4 knot", "start": "1 min",
-          "duration": "2 min"}, LinearRamp),
-        ({"profile": "parabolic", "initial": "0.566 m/s", "final": "1.235 m/s",
-          "duration": "120 s"}, ParabolicRamp),
-        ({"profile": "table", "time": ["0 s", "1 min"], "speed": ["1 knot", "2 knot"]},
-         TableSpeed),
+        (
+            {
+                "profile": "linear",
+                "initial": "1.1 knot",
+                "final": "2.4 knot",
+                "start": "1 min",
+                "duration": "2 min",
+            },
+            LinearRamp,
+        ),
+        (
+            {
+                "profile": "parabolic",
+                "initial": "0.566 m/s",
+                "final": "1.235 m/s",
+                "duration": "120 s",
+            },
+            ParabolicRamp,
+        ),
+        ({"profile": "table", "time": ["0 s", "1 min"], "speed": ["1 knot", "2 knot"]}, TableSpeed),
         ({"profile": "constant", "value": "0.566 m/s"}, ConstantSpeed),
     ],
     ids=["linear", "parabolic", "table", "constant"],
@@ -162,8 +173,13 @@ def test_profile_tables_in_case_files(speed, kind):
 
 def test_units_of_a_profile_are_converted_once():
     case = ha_case(
-        {"profile": "linear", "initial": "1.1 knot", "final": "2.4 knot", "start": "1 min",
-         "duration": "2 min"}
+        {
+            "profile": "linear",
+            "initial": "1.1 knot",
+            "final": "2.4 knot",
+            "start": "1 min",
+            "duration": "2 min",
+        }
     )
     profile = case.tow.speed
     assert (profile.initial, profile.final) == pytest.approx((1.1 * 1852 / 3600, 2.4 * 1852 / 3600))
@@ -178,8 +194,7 @@ def test_plain_speed_stays_a_float_and_is_the_initial_speed():
 
 def test_statics_of_a_manoeuvre_is_at_its_initial_speed():
     """The statics of the case before the manoeuvre: identical numbers to the plain case."""
-    manoeuvre = ha_case({"profile": "linear", "initial": 0.566, "final": 1.235,
-                         "duration": 120})
+    manoeuvre = ha_case({"profile": "linear", "initial": 0.566, "final": 1.235, "duration": 120})
     plain = ha_case(0.566)
     assert cb.statics(manoeuvre).top_tension == cb.statics(plain).top_tension
     assert cb.statics(manoeuvre).top_angle == cb.statics(plain).top_angle
@@ -201,24 +216,39 @@ def test_a_python_callable_speed():
 @pytest.mark.parametrize(
     "speed, words",
     [
-        ({"profile": "lineal", "initial": 1, "final": 2, "duration": 1},
-         ["tow.speed", "unknown speed profile 'lineal'", "'linear'"]),
+        (
+            {"profile": "lineal", "initial": 1, "final": 2, "duration": 1},
+            ["tow.speed", "unknown speed profile 'lineal'", "'linear'"],
+        ),
         ({"initial": 1, "final": 2, "duration": 1}, ["tow.speed", "'profile' key"]),
-        ({"profile": "linear", "initial": "1 kg", "final": 2, "duration": 1},
-         ["tow.speed", "'initial'", "speed"]),
-        ({"profile": "linear", "initial": 1, "final": 2},
-         ["tow.speed", "'duration'", "missing"]),
-        ({"profile": "linear", "initial": 1, "final": 2, "duration": 0},
-         ["tow.speed", "'duration'", "greater than 0"]),
-        ({"profile": "linear", "initial": 1, "final": 2, "duration": 1, "durtion": 2},
-         ["tow.speed", "'durtion'", "unknown field"]),
-        ({"profile": "table", "time": [0, 1], "speed": [1]},
-         ["tow.speed", "pairs"]),
+        (
+            {"profile": "linear", "initial": "1 kg", "final": 2, "duration": 1},
+            ["tow.speed", "'initial'", "speed"],
+        ),
+        ({"profile": "linear", "initial": 1, "final": 2}, ["tow.speed", "'duration'", "missing"]),
+        (
+            {"profile": "linear", "initial": 1, "final": 2, "duration": 0},
+            ["tow.speed", "'duration'", "greater than 0"],
+        ),
+        (
+            {"profile": "linear", "initial": 1, "final": 2, "duration": 1, "durtion": 2},
+            ["tow.speed", "'durtion'", "unknown field"],
+        ),
+        ({"profile": "table", "time": [0, 1], "speed": [1]}, ["tow.speed", "pairs"]),
         ({"profile": "table", "time": [1, 0], "speed": [1, 2]}, ["tow.speed", "increase"]),
         ("-1 m/s", ["tow.speed", ">= 0"]),
     ],
-    ids=["unknown", "no-profile-key", "wrong-unit", "missing", "zero-duration", "misspelt",
-         "table-lengths", "table-order", "negative"],
+    ids=[
+        "unknown",
+        "no-profile-key",
+        "wrong-unit",
+        "missing",
+        "zero-duration",
+        "misspelt",
+        "table-lengths",
+        "table-order",
+        "negative",
+    ],
 )
 def test_bad_speed_profiles_are_one_line_errors(speed, words):
     with pytest.raises(CaseError) as error:
@@ -258,8 +288,7 @@ def test_simulation_section_defaults_and_units():
     assert SimulationSettings().absolute_tolerance == pytest.approx(1e-9)
 
 
-@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("hopland_*_*_*.toml")),
-                         ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("hopland_*_*_*.toml")), ids=lambda p: p.stem)
 def test_manoeuvre_examples_read(path):
     """Each of the eight manoeuvre files is a profile between Table 2's two speeds."""
     case = cb.load_case(path)

@@ -24,8 +24,13 @@ from conftest import EXAMPLES
 
 HA_LINEAR = EXAMPLES / "hopland_HA_accelerating_linear.toml"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-JSON_KEYS = {"final_top_tension", "final_top_angle", "max_top_tension", "min_top_tension",
-             "settling_time"}
+JSON_KEYS = {
+    "final_top_tension",
+    "final_top_angle",
+    "max_top_tension",
+    "min_top_tension",
+    "settling_time",
+}
 
 runner = CliRunner()
 
@@ -39,13 +44,23 @@ def run():
 # ----------------------------------------------------------------------------- slack
 OVERRUN = {
     "fluid": {"density": 1025.0},
-    "cable": {"length": 100.0, "diameter": 0.0173, "mass_per_length": 0.95,
-              "drag": {"law": "normal-tangential", "normal": 1.5, "tangential": 0.01}},
+    "cable": {
+        "length": 100.0,
+        "diameter": 0.0173,
+        "mass_per_length": 0.95,
+        "drag": {"law": "normal-tangential", "normal": 1.5, "tangential": 0.01},
+    },
     # A heavy, neutrally buoyant body whose drag cannot stop it as fast as the ship stops.
-    "body": {"mass": 2000.0, "volume": 2000.0 / 1025.0, "drag_coefficient": 0.5,
-             "reference_area": 0.5, "added_mass": 200.0},
-    "tow": {"speed": {"profile": "linear", "initial": 2.0, "final": 0.0, "start": 10,
-                      "duration": 2}},
+    "body": {
+        "mass": 2000.0,
+        "volume": 2000.0 / 1025.0,
+        "drag_coefficient": 0.5,
+        "reference_area": 0.5,
+        "added_mass": 200.0,
+    },
+    "tow": {
+        "speed": {"profile": "linear", "initial": 2.0, "final": 0.0, "start": 10, "duration": 2}
+    },
     "simulation": {"elements": 10, "end_time": 40, "output_interval": 0.5},
 }
 
@@ -101,8 +116,9 @@ def test_top_tension_components(run):
 
 def test_earth_frame_is_the_ship_frame_plus_the_distance_run(run):
     """The towing point over ground is the integral of the ship speed (trapezoids, 2 s)."""
-    run_distance = np.concatenate([[0.0], np.cumsum(np.diff(run.time) * 0.5 *
-                                                     (run.ship_speed[1:] + run.ship_speed[:-1]))])
+    run_distance = np.concatenate(
+        [[0.0], np.cumsum(np.diff(run.time) * 0.5 * (run.ship_speed[1:] + run.ship_speed[:-1]))]
+    )
     np.testing.assert_allclose(run.x_earth[:, -1], run_distance, atol=1e-3)
 
 
@@ -125,8 +141,17 @@ def test_dataset_has_the_histories_with_units(run, tmp_path):
     data = run.to_dataset()
     n = run.elements
     assert data.sizes == {"time": run.time.size, "node": n + 1, "element": n}
-    for name in ("x", "x_earth", "z", "angle", "tension", "top_tension",
-                 "top_tension_horizontal", "top_tension_vertical", "ship_speed"):
+    for name in (
+        "x",
+        "x_earth",
+        "z",
+        "angle",
+        "tension",
+        "top_tension",
+        "top_tension_horizontal",
+        "top_tension_vertical",
+        "ship_speed",
+    ):
         assert "units" in data[name].attrs, name
     assert data["tension"].dims == ("time", "element") and data["x"].dims == ("time", "node")
     np.testing.assert_allclose(data["top_tension"], run.top_tension)
@@ -157,8 +182,9 @@ def test_unknown_keyword_is_a_one_line_input_error():
 
 
 def test_keywords_take_units():
-    result = transient(cb.load_case(HA_LINEAR), elements=3, end_time="1 min",
-                      output_interval="0.5 min")
+    result = transient(
+        cb.load_case(HA_LINEAR), elements=3, end_time="1 min", output_interval="0.5 min"
+    )
     np.testing.assert_allclose(result.time, [0.0, 30.0, 60.0])
 
 
@@ -182,9 +208,23 @@ def invoke(*args):
 
 
 def test_cli_json_plots_and_dataset(tmp_path):
-    result = invoke("transient", HA_LINEAR, "--elements", 6, "--end-time", "300 s", "--json",
-                    "--out", tmp_path / "run.nc", "--plot", tmp_path / "plots",
-                    "--snapshot", 0, "--snapshot", 200)
+    result = invoke(
+        "transient",
+        HA_LINEAR,
+        "--elements",
+        6,
+        "--end-time",
+        "300 s",
+        "--json",
+        "--out",
+        tmp_path / "run.nc",
+        "--plot",
+        tmp_path / "plots",
+        "--snapshot",
+        0,
+        "--snapshot",
+        200,
+    )
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert JSON_KEYS <= set(data)
@@ -262,8 +302,7 @@ def test_demo_section_writes_the_ha_manoeuvre(tmp_path):
         section = transient_section(tmp_path, ["hopland_HA_0.566"])
     assert section.failures == ()
     (entry,) = section.summary.values()
-    assert entry["final_top_tension"] == pytest.approx(entry["statics_final_top_tension"],
-                                                      rel=1e-4)
+    assert entry["final_top_tension"] == pytest.approx(entry["statics_final_top_tension"], rel=1e-4)
     assert entry["final_top_tension"] == pytest.approx(3096.0, rel=5e-3)  # Table 2
     for path in section.figures:
         assert path.read_bytes()[:8] == PNG_SIGNATURE

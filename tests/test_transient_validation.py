@@ -23,8 +23,9 @@ MANOEUVRES = sorted(EXAMPLES.glob("hopland_*_*ating_*.toml"))
 
 
 def table2_entry(path, vaz_patel) -> dict:
-    cable, kind = re.fullmatch(r"hopland_(LA|HA)_(\w+?)_(linear|parabolic)\.toml",
-                               path.name).groups()[:2]
+    cable, kind = re.fullmatch(
+        r"hopland_(LA|HA)_(\w+?)_(linear|parabolic)\.toml", path.name
+    ).groups()[:2]
     (entry,) = [m for m in vaz_patel["manoeuvres"] if m["cable"] == cable and m["kind"] == kind]
     return entry
 
@@ -83,8 +84,9 @@ HA_LINEAR = EXAMPLES / "hopland_HA_accelerating_linear.toml"
 
 def top_tension_history(elements: int, rtol: float = 1e-8, end_time: float = 1200.0):
     case = cb.load_case(HA_LINEAR)
-    return transient(case, elements=elements, rtol=rtol, output_interval=5,
-                    end_time=end_time).top_tension
+    return transient(
+        case, elements=elements, rtol=rtol, output_interval=5, end_time=end_time
+    ).top_tension
 
 
 @pytest.fixture(scope="module")
@@ -125,8 +127,10 @@ def tight_history():
     return top_tension_history(8, rtol=1e-9)
 
 
-@pytest.mark.parametrize("method, rtol", [("Radau", 1e-6), ("Radau", 1e-8), ("LSODA", 1e-8),
-                                          ("RK45", 1e-7), ("DOP853", 1e-8)])
+@pytest.mark.parametrize(
+    "method, rtol",
+    [("Radau", 1e-6), ("Radau", 1e-8), ("LSODA", 1e-8), ("RK45", 1e-7), ("DOP853", 1e-8)],
+)
 def test_response_is_independent_of_the_integrator(tight_history, method, rtol):
     """Each integrator at its tolerance against Radau at 1e-9: within 30 rtol of the
     tension (the global error of an error-controlled run is a modest multiple of rtol; the
@@ -142,8 +146,12 @@ def test_response_is_independent_of_the_integrator(tight_history, method, rtol):
 # ------------------------------------------------------------------ the heavy chain
 CHAIN = {
     "fluid": {"density": 1025.0},
-    "cable": {"length": 100.0, "diameter": 0.03, "mass_per_length": 2.0,
-              "added_mass_coefficient": 0.0},
+    "cable": {
+        "length": 100.0,
+        "diameter": 0.03,
+        "mass_per_length": 2.0,
+        "added_mass_coefficient": 0.0,
+    },
     "tow": {"speed": 0.0},
 }
 
@@ -160,9 +168,16 @@ def released_chain(mode: int, elements: int, periods: float = 5, rtol: float = 1
     offset = 1e-3 * length * j0(2 * omega * np.sqrt(s / g_e))
     angles = np.arccos(np.diff(offset) / (length / elements))  # dx/ds = cos(phi)
     period = 2 * math.pi / omega
-    run = transient(case, elements=elements, end_time=periods * period,
-                   output_interval=period / 100, method="DOP853", rtol=rtol,
-                   atol=rtol * 1e-2, initial_state=(angles, np.zeros(elements)))
+    run = transient(
+        case,
+        elements=elements,
+        end_time=periods * period,
+        output_interval=period / 100,
+        method="DOP853",
+        rtol=rtol,
+        atol=rtol * 1e-2,
+        initial_state=(angles, np.zeros(elements)),
+    )
     return case, run, omega
 
 
@@ -171,7 +186,8 @@ def swing_frequency(run) -> float:
     offset = run.x[:, 0] - run.x[:, -1]
     i = np.flatnonzero(np.sign(offset[:-1]) * np.sign(offset[1:]) < 0)
     crossings = run.time[i] - offset[i] * (run.time[i + 1] - run.time[i]) / (
-        offset[i + 1] - offset[i])
+        offset[i + 1] - offset[i]
+    )
     return math.pi / np.mean(np.diff(crossings))
 
 
@@ -199,8 +215,9 @@ def test_heavy_chain_conserves_its_energy(rtol):
     model = LinkedElementModel.from_case(case, 12)
     states = np.vstack([run.angle[:, ::-1].T, run.angular_rate[:, ::-1].T])
     energy = model.mechanical_energy(run.time, states)
-    hanging = model.mechanical_energy(0.0, np.concatenate([np.full(12, np.pi / 2),
-                                                            np.zeros(12)]))[0]
+    hanging = model.mechanical_energy(0.0, np.concatenate([np.full(12, np.pi / 2), np.zeros(12)]))[
+        0
+    ]
     swing = energy[0] - hanging  # the potential energy of the initial offset
     assert swing > 0
     assert np.max(np.abs(energy - energy[0])) < 100 * rtol * swing
@@ -216,9 +233,17 @@ def test_towed_body_settles_on_the_discrete_steady_tow():
 
     case = cb.load_case(EXAMPLES / "towed_body.toml")
     final_speed = case.tow.speed
-    manoeuvre = case.replace({"tow.speed": {"profile": "parabolic", "initial": "3 knot",
-                                            "final": final_speed, "start": 10,
-                                            "duration": 60}})
+    manoeuvre = case.replace(
+        {
+            "tow.speed": {
+                "profile": "parabolic",
+                "initial": "3 knot",
+                "final": final_speed,
+                "start": 10,
+                "duration": 60,
+            }
+        }
+    )
     run = transient(manoeuvre, elements=16, end_time=2000, output_interval=50, rtol=1e-9)
     model = LinkedElementModel.from_case(case, 16)
     steady = discrete_equilibrium(model, final_speed, statics_seed(case, 16))
@@ -233,9 +258,13 @@ def test_a_uniform_current_is_a_change_of_frame():
     still = cb.load_case(HA_LINEAR)
     profile = still.tow.speed
     current = 0.3
-    moving = still.replace({"fluid.current": current,
-                            "tow.speed.initial": profile.initial + current,
-                            "tow.speed.final": profile.final + current})
+    moving = still.replace(
+        {
+            "fluid.current": current,
+            "tow.speed.initial": profile.initial + current,
+            "tow.speed.final": profile.final + current,
+        }
+    )
     a = transient(still, elements=6, rtol=1e-8, end_time=400, output_interval=5)
     b = transient(moving, elements=6, rtol=1e-8, end_time=400, output_interval=5)
     np.testing.assert_allclose(b.top_tension, a.top_tension, rtol=1e-6)

@@ -16,16 +16,35 @@ from cablebody import units
 from cablebody.units import UnitError, to_si
 
 STRINGS = [
-    ("300 m", "length"), ("33.2 mm", "length"), ("1.09 ft", "length"), ("-5 m", "length"),
-    (".5 m", "length"), ("1e3 km", "length"), ("2 µm", "length"), ("12 inch", "length"),
-    ("2.4 knot", "speed"), ("0.566 m/s", "speed"), ("3 ft/s", "speed"),
-    ("1025 kg/m^3", "density"), ("1.94 slug/ft**3", "density"),
-    ("9.81 m/s^2", "acceleration"), ("32.2 ft/s**2", "acceleration"),
-    ("10 deg", "angle"), ("0.3", "angle"), ("1 turn", "angle"),
-    ("2.5 kg*m^2", "moment_of_inertia"), ("1e-6 m**2/s", "kinematic_viscosity"),
-    ("17.76 N/m", "force_per_length"), ("1.2 lbf/ft", "force_per_length"),
-    ("1 min", "time"), ("2 h", "time"), ("0.5", "dimensionless"), ("3 m + 2 ft", "length"),
-    ("3 s^-1 * s * m", "length"), ("1500 N", "force"), ("120 kg", "mass"),
+    ("300 m", "length"),
+    ("33.2 mm", "length"),
+    ("1.09 ft", "length"),
+    ("-5 m", "length"),
+    (".5 m", "length"),
+    ("1e3 km", "length"),
+    ("2 µm", "length"),
+    ("12 inch", "length"),
+    ("2.4 knot", "speed"),
+    ("0.566 m/s", "speed"),
+    ("3 ft/s", "speed"),
+    ("1025 kg/m^3", "density"),
+    ("1.94 slug/ft**3", "density"),
+    ("9.81 m/s^2", "acceleration"),
+    ("32.2 ft/s**2", "acceleration"),
+    ("10 deg", "angle"),
+    ("0.3", "angle"),
+    ("1 turn", "angle"),
+    ("2.5 kg*m^2", "moment_of_inertia"),
+    ("1e-6 m**2/s", "kinematic_viscosity"),
+    ("17.76 N/m", "force_per_length"),
+    ("1.2 lbf/ft", "force_per_length"),
+    ("1 min", "time"),
+    ("2 h", "time"),
+    ("0.5", "dimensionless"),
+    ("3 m + 2 ft", "length"),
+    ("3 s^-1 * s * m", "length"),
+    ("1500 N", "force"),
+    ("120 kg", "mass"),
 ]
 
 
@@ -41,15 +60,19 @@ def pint_value(text: str, dimension: str) -> float:
 def test_memoised_factor_is_pints_answer(text, dimension):
     """To 4 ulp: number * factor(1 unit) and pint's conversion of the whole string round
     differently in the last bits only."""
-    assert to_si(text, dimension) == pytest.approx(pint_value(text, dimension), rel=1e-15,
-                                                    abs=0.0)
+    assert to_si(text, dimension) == pytest.approx(pint_value(text, dimension), rel=1e-15, abs=0.0)
 
 
-@pytest.mark.parametrize(("text", "dimension", "why"), [
-    ("300 kg", "length", r"dimension \[mass\]"), ("300 qq", "length", "not a quantity"),
-    ("abc", "length", "not a quantity"), ("1e999 m", "length", "not finite"),
-    ("10 m/s", "angle", "dimension"),
-])
+@pytest.mark.parametrize(
+    ("text", "dimension", "why"),
+    [
+        ("300 kg", "length", r"dimension \[mass\]"),
+        ("300 qq", "length", "not a quantity"),
+        ("abc", "length", "not a quantity"),
+        ("1e999 m", "length", "not finite"),
+        ("10 m/s", "angle", "dimension"),
+    ],
+)
 def test_errors_name_the_users_string(text, dimension, why):
     with pytest.raises(UnitError, match=why) as caught:
         to_si(text, dimension)

@@ -1,13 +1,24 @@
-"""Cable properties: geometry, mass, weight, stiffness, added mass and drag law."""
+"""The line as the case file gives it: sections, and attachments along it.
+
+A plain ``[cable]`` is one uniform section (:class:`Cable`). A composite line lists its
+sections from the bottom end to the top in ``[[cable.sections]]`` (:class:`CompositeCable`,
+each a :class:`CableSection`); either may carry ``[[cable.attachments]]``: clump weights,
+buoyancy modules and bodies part-way along the line, at an arc length ``at`` from the
+bottom end. These are the user's words; the solvers read the SI record built from them
+once (:mod:`cablebody.line`).
+"""
 
 from __future__ import annotations
 
+import itertools
 import math
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
+from .bodies import Body
 from .loads import AnyDragLaw
-from .units import Force, bounded
+from .units import Area, Force, Mass, Volume, bounded
 
 # Plausible magnitudes, SI, generous by orders of magnitude (the longest towed arrays and
 # deepest moorings are about 10 km, the heaviest chains about 1000 kg/m): beyond them no
@@ -17,7 +28,17 @@ _Diameter = bounded("length", 10.0)
 _MassPerLength = bounded("mass_per_length", 1e5)
 _ForcePerLength = bounded("force_per_length", 1e6)
 
-__all__ = ["Cable", "CableProperties"]
+__all__ = [
+    "AnyAttachment",
+    "AnyCable",
+    "BodyAttachment",
+    "Cable",
+    "CableProperties",
+    "CableSection",
+    "CompositeCable",
+    "FloatAttachment",
+    "MassAttachment",
+]
 
 
 #: Memo of :meth:`Cable.properties`: (id, density, gravity) -> (cable, properties), oldest
@@ -26,8 +47,8 @@ _PROPERTIES: dict = {}
 _PROPERTIES_KEPT = 64
 
 
-class Cable(BaseModel):
-    """A uniform cable, as the case file gives it.
+class CableSection(BaseModel):
+    """A uniform stretch of line: one ``[[cable.sections]]`` entry (or a whole plain ``[cable]``).
 
     Give the mass as ``mass_per_length`` or ``weight_in_air`` (one of them). The weight in
     the fluid is ``weight_in_water`` if given (a measured value, as in Vaz & Patel Table 1),
@@ -51,6 +72,9 @@ class Cable(BaseModel):
     drag : drag law, optional
         One of ``normal-tangential``, ``hoerner``, ``breslin`` (see :mod:`cablebody.loads`).
         Required whenever the fluid moves relative to the cable.
+    friction : float, optional
+        Coulomb coefficient of this section's friction on the seabed; the ``[seabed]``
+        friction unless given.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -63,6 +87,7 @@ class Cable(BaseModel):
     axial_stiffness: Force | None = Field(default=None, gt=0)
     added_mass_coefficient: float = Field(default=1.0, ge=0, allow_inf_nan=False)
     drag: AnyDragLaw | None = None
+    friction: float | None = Field(default=None, ge=0, allow_inf_nan=False)
 
     @model_validator(mode="after")
     def _mass_given_once(self):
@@ -102,7 +127,7 @@ class Cable(BaseModel):
         """Displacement area ``pi d^2 / 4``, m^2."""
         return math.pi * self.diameter**2 / 4
 
-    def with_length(self, length: float) -> Cable:
+    def with_length(self, length: float) -> CableSection:
         """The same cable with another unstretched length (m)."""
         return self.model_copy(update={"length": float(length)})
 
@@ -164,3 +189,181 @@ class CableProperties(BaseModel):
     def compliance(self) -> float:
         """``1/EA`` (0 for an inextensible cable), 1/N."""
         return 0.0 if self.axial_stiffness is None else 1.0 / self.axial_stiffness
+
+
+# --------------------------------------------------------------------------- attachments
+_Position = bounded("length", 1e6)
+
+
+class _Attachment(BaseModel):
+    """What every attachment has: where it is along the line."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    at: _Position = Field(ge=0)
+    name: str | None = None
+
+
+class MassAttachment(_Attachment):
+    """A clump weight (``kind = "mass"``): a point mass on the line.
+
+    Parameters
+    ----------
+    at : m
+        Arc length (unstretched) from the line's bottom end.
+    mass : kg, or weight : N
+        One of them (the weight in air).
+    volume : m^3
+        Displaced volume (its buoyancy is subtracted from the weight), 0 unless given.
+    drag_area : m^2
+        ``C_d A``: the drag is ``rho C_d A |U| U / 2`` in the relative stream ``U``.
+    added_mass : kg
+        Added mass, for the dynamic analyses.
+    """
+
+    kind: Literal["mass"]
+    mass: Mass | None = Field(default=None, gt=0)
+    weight: Force | None = Field(default=None, gt=0)
+    volume: Volume = Field(default=0.0, ge=0)
+    drag_area: Area = Field(default=0.0, ge=0)
+    added_mass: Mass = Field(default=0.0, ge=0)
+
+    @model_validator(mode="after")
+    def _mass_given_once(self):
+        if (self.mass is None) == (self.weight is None):
+            raise ValueError("a clump weight needs its 'mass' or its 'weight' (one of them)")
+        return self
+
+
+class FloatAttachment(_Attachment):
+    """A buoyancy module (``kind = "float"``): a point of net buoyancy on the line.
+
+    Parameters
+    ----------
+    volume : m^3, or buoyancy : N
+        One of them: the displaced volume, or the buoyancy force itself.
+    mass : kg
+        The module's own mass, 0 unless given.
+    drag_area, added_mass
+        As for a clump weight (:class:`MassAttachment`).
+    """
+
+    kind: Literal["float"]
+    volume: Volume | None = Field(default=None, gt=0)
+    buoyancy: Force | None = Field(default=None, gt=0)
+    mass: Mass = Field(default=0.0, ge=0)
+    drag_area: Area = Field(default=0.0, ge=0)
+    added_mass: Mass = Field(default=0.0, ge=0)
+
+    @model_validator(mode="after")
+    def _buoyancy_given_once(self):
+        if (self.volume is None) == (self.buoyancy is None):
+            raise ValueError("a float needs its 'volume' or its 'buoyancy' (one of them)")
+        return self
+
+
+class BodyAttachment(Body):
+    """A body part-way along the line (``kind = "body"``), e.g. the depressor of a two-body
+    tow, with the keys of a ``[body]`` (:class:`~cablebody.bodies.Body`)."""
+
+    kind: Literal["body"]
+    at: _Position = Field(ge=0)
+    name: str | None = None
+
+
+#: One attachment, chosen by its ``kind``.
+AnyAttachment = Annotated[
+    MassAttachment | FloatAttachment | BodyAttachment, Field(discriminator="kind")
+]
+
+#: Attachments closer than this (relative to the line's length) are at the same point.
+_SAME_POINT = 1e-9
+
+
+class _Line(BaseModel):
+    """What every line has: its attachments, checked against its length."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    attachments: tuple[AnyAttachment, ...] = ()
+
+    def _check_attachments(self, length: float) -> None:
+        for index, attachment in enumerate(self.attachments):
+            if attachment.at > length * (1 + _SAME_POINT):
+                raise ValueError(
+                    f"attachments[{index}].at: {attachment.at:.6g} m is beyond the line's "
+                    f"length ({length:.6g} m); 'at' is the arc length from the bottom end"
+                )
+        order = sorted(range(len(self.attachments)), key=lambda i: self.attachments[i].at)
+        for first, second in itertools.pairwise(order):
+            gap = self.attachments[second].at - self.attachments[first].at
+            if gap <= _SAME_POINT * length:
+                raise ValueError(
+                    f"attachments[{first}] and attachments[{second}] are both at "
+                    f"{self.attachments[first].at:.6g} m: give one attachment per point "
+                    "(combine their masses, volumes and drag areas)"
+                )
+
+
+class Cable(CableSection, _Line):
+    """A uniform cable (a plain ``[cable]``): one section, with optional attachments."""
+
+    @model_validator(mode="after")
+    def _attachments_on_the_line(self):
+        self._check_attachments(self.length)
+        return self
+
+    @property
+    def sections(self) -> tuple[CableSection, ...]:
+        """The one section (the cable without its attachments)."""
+        fields = {k: getattr(self, k) for k in CableSection.model_fields}
+        return (CableSection.model_construct(**fields),)
+
+    @property
+    def is_composite(self) -> bool:
+        return False
+
+
+class CompositeCable(_Line):
+    """A line of several sections, listed from the bottom end to the top.
+
+    ``[[cable.sections]]`` in a case file; each section has the keys of a plain ``[cable]``
+    (:class:`CableSection`). Attachments sit at an arc length ``at`` from the bottom end, at
+    a joint or inside a section.
+    """
+
+    sections: tuple[CableSection, ...] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _attachments_on_the_line(self):
+        self._check_attachments(self.length)
+        return self
+
+    @property
+    def length(self) -> float:
+        """Unstretched length of the whole line, m."""
+        return math.fsum(section.length for section in self.sections)
+
+    @property
+    def is_composite(self) -> bool:
+        return True
+
+    def check_weight_in_water(self, gravity: float | None) -> None:
+        for index, section in enumerate(self.sections):
+            try:
+                section.check_weight_in_water(gravity)
+            except ValueError as error:
+                raise ValueError(f"sections[{index}]: {error}") from None
+
+
+def _cable_form(value) -> str:
+    if isinstance(value, dict):
+        return "composite" if "sections" in value else "uniform"
+    return "composite" if isinstance(value, CompositeCable) else "uniform"
+
+
+#: A case's ``[cable]``: uniform, or composite when it lists ``sections``.
+AnyCable = Annotated[
+    Annotated[Cable, Tag("uniform")] | Annotated[CompositeCable, Tag("composite")],
+    Discriminator(_cable_form),
+]

@@ -15,14 +15,22 @@ import enum
 import math
 import re
 import tomllib
+import typing
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    ValidationError,
+    model_validator,
+)
 
 from .bodies import Body
 from .bodies.buoy import Buoy
-from .cable import Cable
+from .cable import AnyCable
 from .environment import Fluid
 from .errors import InputError
 from .loads import DRAG_LAWS
@@ -30,7 +38,7 @@ from .settings.frequency import FrequencySettings
 from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
 from .speed_profiles import SpeedProfile, TowSpeed, as_profile
-from .units import bounded
+from .units import Angle, bounded
 
 __all__ = [
     "Case",
@@ -62,7 +70,15 @@ class Configuration(enum.Enum):
 #: A coordinate, m: within 10,000 km of the origin (beyond, the case is a typing slip and
 #: the squares of the distances overflow).
 _Coordinate = bounded("length", 1e7)
-Point = tuple[_Coordinate, _Coordinate]
+#: A point ``[x, z]`` (in the vertical x-z plane, y = 0) or ``[x, y, z]``, m.
+Point = tuple[_Coordinate, _Coordinate] | tuple[_Coordinate, _Coordinate, _Coordinate]
+
+
+def xyz(point) -> tuple[float, float, float]:
+    """A case's point as ``(x, y, z)``: a 2-value point ``(x, z)`` has ``y = 0``."""
+    if len(point) == 2:
+        return (float(point[0]), 0.0, float(point[1]))
+    return (float(point[0]), float(point[1]), float(point[2]))
 
 
 class Tow(BaseModel):
@@ -75,14 +91,19 @@ class Tow(BaseModel):
         ``{ profile = "linear", initial = "0.566 m/s", final = "1.235 m/s", start = "60 s",
         duration = "120 s" }`` (:mod:`cablebody.speed_profiles`). The statics of a
         manoeuvre is at its ``initial_speed``.
-    point : (x, z) in m
+    point : (x, z) or (x, y, z) in m
         Position of the towing point, (0, 0) unless given (at the free surface).
+    heading : angle
+        The ship's direction of travel, from +x towards +y (0 unless given): the stream it
+        sees is the current less its velocity, so a tow across a current trails out of the
+        x-z plane.
     """
 
     model_config = _MODEL
 
     speed: TowSpeed
     point: Point = (0.0, 0.0)
+    heading: Angle = 0.0
 
     @property
     def initial_speed(self) -> float:
@@ -104,7 +125,10 @@ class Tether(BaseModel):
 
 
 class Ends(BaseModel):
-    """A line between two given points: ``anchor`` (lower end) and ``fairlead`` (upper)."""
+    """A line between two given points: ``anchor`` (lower end) and ``fairlead`` (upper).
+
+    Both ``[x, z]`` (the line's vertical plane is x-z) or both ``[x, y, z]``.
+    """
 
     model_config = _MODEL
 
@@ -113,6 +137,11 @@ class Ends(BaseModel):
 
     @model_validator(mode="after")
     def _distinct(self):
+        if len(self.anchor) != len(self.fairlead):
+            raise ValueError(
+                f"'anchor' has {len(self.anchor)} coordinates and 'fairlead' "
+                f"{len(self.fairlead)}: give both as [x, z] or both as [x, y, z]"
+            )
         if self.anchor == self.fairlead:
             raise ValueError("'anchor' and 'fairlead' are the same point")
         return self
@@ -162,7 +191,7 @@ class Case(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     fluid: Fluid
-    cable: Cable
+    cable: AnyCable
     body: Body | None = None
     tow: Tow | None = None
     tether: Tether | None = None
@@ -173,6 +202,8 @@ class Case(BaseModel):
     buoy: Buoy | None = None
     frequency: FrequencySettings | None = None
     stability: StabilitySettings = StabilitySettings()
+    #: The SI record of the line (:func:`cablebody.line.line_of`), built on first use.
+    _line: Any = PrivateAttr(default=None)
 
     @model_validator(mode="after")
     def _one_configuration(self):
@@ -188,11 +219,18 @@ class Case(BaseModel):
             raise ValueError("[seabed] is only used with [ends] (a moored line)")
         if self.ends is not None and self.body is not None:
             raise ValueError("a body is carried by [tow] or [tether] cases, not by [ends]")
-        if self.cable.drag is None and self._stream_moves():
-            raise ValueError(
-                "cable.drag: the fluid moves relative to the cable, so a drag law is needed "
-                '(e.g. drag = { law = "normal-tangential", normal = 1.2 })'
-            )
+        if self._stream_moves():
+            for index, section in enumerate(self.cable.sections):
+                if section.drag is None:
+                    where = (
+                        f"cable.sections[{index}].drag"
+                        if self.cable.is_composite
+                        else ("cable.drag")
+                    )
+                    raise ValueError(
+                        f"{where}: the fluid moves relative to the cable, so a drag law is "
+                        'needed (e.g. drag = { law = "normal-tangential", normal = 1.2 })'
+                    )
         if self.statics.method == "catenary" and self.ends is None:
             raise ValueError(
                 "statics.method: 'catenary' solves lines between two points ([ends]) only; "
@@ -263,22 +301,29 @@ def format_validation_error(error: ValidationError, source: str | None = None) -
     # A misspelt key also makes the right one "missing": name the misspelling first.
     problems = sorted(error.errors(), key=lambda e: e["type"] != "extra_forbidden")
     first = problems[0]
-    # Drop discriminator tags (e.g. 'normal-tangential') from the location.
-    loc = [str(p) for p in first["loc"] if not (isinstance(p, str) and "-" in p)]
-    loc = [p for p in loc if p not in (*DRAG_LAWS, "function-before[parse(), float]")]
-    field = ".".join(loc) if loc else "case"
+    loc = _user_location(first["loc"])
+    field = _dotted(loc) if loc else "case"
     kind = first["type"]
     points = ("anchor", "fairlead", "point")
-    if first["loc"] and isinstance(first["loc"][-1], int) and kind == "missing":
-        field = ".".join(loc[:-1])  # a point given with one coordinate
+    if loc and isinstance(loc[-1], int) and kind in ("missing", "too_long", "too_short"):
+        field = _dotted(loc[:-1])  # a point given with a wrong number of coordinates
     if field.rsplit(".", 1)[-1] in points and kind in ("missing", "too_long", "too_short"):
-        message = "expected a point [x, z] of two lengths"
+        message = "expected a point [x, z] or [x, y, z] of lengths"
     elif kind == "missing":
         message = "required field is missing"
     elif kind == "extra_forbidden":
-        parent = _model_at(first["loc"][:-1])
+        parent = _model_at(loc[:-1])
         options = parent.model_fields if parent is not None else ()
         message = f"unknown field{_suggest(str(first['loc'][-1]), options)}"
+    elif kind in ("union_tag_invalid", "union_tag_not_found") and "kind" in str(
+        first.get("ctx", {}).get("discriminator", "")
+    ):
+        kinds = ", ".join(map(repr, ATTACHMENT_KINDS))
+        message = (
+            f"unknown attachment kind; expected one of {kinds}"
+            if kind == "union_tag_invalid"
+            else f"an attachment needs a 'kind' key (one of {kinds})"
+        )
     elif kind == "union_tag_invalid":
         message = f"unknown drag law; expected one of {', '.join(map(repr, DRAG_LAWS))}"
     elif kind == "union_tag_not_found":
@@ -290,30 +335,82 @@ def format_validation_error(error: ValidationError, source: str | None = None) -
             message = f"{message} (got {value!r})"
     more = f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
     prefix = f"{source}: " if source else ""
-    if field == "case" and _NAMES_ITS_FIELD.match(message):
+    if _NAMES_ITS_FIELD.match(message):  # a section's own check, naming its sub-field
+        if field != "case":
+            message = f"{field}.{message}"
         return f"{prefix}{message}{more if len(problems) > 1 else ''}"
     return f"{prefix}{field}: {message}{more if len(problems) > 1 else ''}"
 
 
+#: The ``kind`` of each attachment (:mod:`cablebody.cable`).
+ATTACHMENT_KINDS = ("mass", "float", "body")
+
+#: Discriminator tags pydantic puts in an error's location, which the user never wrote.
+_TAGS = {
+    "cable": ("uniform", "composite"),
+    "drag": tuple(DRAG_LAWS),
+}
+
+
+def _user_location(loc) -> list:
+    """An error's location as the user wrote it: without discriminator tags and pydantic's
+    internal validator names."""
+    kept: list = []
+    for part in loc:
+        if isinstance(part, str) and (part.startswith("function-") or part.startswith("tuple[")):
+            continue
+        if kept and isinstance(part, str) and part in _TAGS.get(str(kept[-1]), ()):
+            continue
+        if (
+            len(kept) >= 2
+            and kept[-2] == "attachments"
+            and isinstance(kept[-1], int)
+            and part in ATTACHMENT_KINDS
+        ):
+            continue
+        kept.append(part)
+    return kept
+
+
+def _dotted(loc) -> str:
+    """``["cable", "sections", 0, "length"]`` -> ``"cable.sections[0].length"``."""
+    text = ""
+    for part in loc:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
 #: A whole-case check whose message starts with the field it is about ("cable.drag: ...").
-_NAMES_ITS_FIELD = re.compile(r"^[a-z_]+(\.[a-z_]+)*: ")
+_NAMES_ITS_FIELD = re.compile(r"^[a-z_]+(\[\d+\])?(\.[a-z_]+(\[\d+\])?)*: ")
 
 
 def _model_at(loc) -> type[BaseModel] | None:
-    model: Any = Case
+    """The model at a user location (``_user_location``), for suggesting a field name."""
+    models: list = [Case]
     for key in loc:
-        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+        if isinstance(key, int):
+            continue
+        found: list = []
+        for model in models:
+            field = model.model_fields.get(str(key))
+            if field is not None:
+                found.extend(_models_in(field.annotation))
+            elif str(key) in DRAG_LAWS:
+                found.append(DRAG_LAWS[str(key)])
+        models = found
+        if not models:
             return None
-        field = model.model_fields.get(str(key))
-        if field is None:
-            return DRAG_LAWS.get(str(key))
-        annotation = field.annotation
-        args = getattr(annotation, "__args__", ())
-        model = next(
-            (a for a in (annotation, *args) if isinstance(a, type) and issubclass(a, BaseModel)),
-            None,
-        )
-    return model if isinstance(model, type) else None
+    return models[0]
+
+
+def _models_in(annotation) -> list[type[BaseModel]]:
+    """The pydantic models an annotation may hold (through unions, tuples, Annotated)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    found: list = []
+    for arg in typing.get_args(annotation):
+        found.extend(m for m in _models_in(arg) if m not in found)
+    return found
 
 
 def load_case(path: str | Path) -> Case:

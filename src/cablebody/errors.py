@@ -106,8 +106,7 @@ class SlackCableError(StaticsError, TransientError):
         When the tension first crossed zero, s (transient only).
     """
 
-    def __init__(self, message: str, time: float | None = None,
-                 arc_length: float | None = None):
+    def __init__(self, message: str, time: float | None = None, arc_length: float | None = None):
         super().__init__(message)
         self.time = time
         self.arc_length = arc_length

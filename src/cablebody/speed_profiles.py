@@ -44,9 +44,7 @@ _SPEED_LIMIT = 1e3
 Speed = bounded("speed", _SPEED_LIMIT)
 
 #: How a speed table is written in a case file (shown when another spelling is tried).
-_TABLE_FORM = (
-    '{ profile = "table", time = ["0 s", "100 s"], speed = ["0.566 m/s", "1.0 m/s"] }'
-)
+_TABLE_FORM = '{ profile = "table", time = ["0 s", "100 s"], speed = ["0.566 m/s", "1.0 m/s"] }'
 
 __all__ = [
     "SPEED_PROFILES",
@@ -384,7 +382,7 @@ def _parse_tow_speed(value: Any) -> Any:
         return FunctionSpeed(function=value)
     if isinstance(value, (list, tuple)):
         raise ValueError(
-            f"expected a speed such as \"0.566 m/s\" or a speed profile, got the list "
+            f'expected a speed such as "0.566 m/s" or a speed profile, got the list '
             f"{value!r}; a table of speeds is written speed = {_TABLE_FORM}"
         )
     try:

@@ -188,7 +188,8 @@ def one_line_errors(source: Path | str, analysis: str = "statics") -> Iterator[N
         except (NoAnswerError, NumericalError) as error:
             own = _ANALYSIS_ERRORS.get(analysis)
             statics_only = isinstance(error, StaticsError) and not (
-                own is not None and isinstance(error, own))
+                own is not None and isinstance(error, own)
+            )
             what = "statics" if statics_only else analysis
             fail(f"{source}: {what} failed: {error}", EXIT_ANALYSIS_FAILED)
 
@@ -281,8 +282,9 @@ def case_name(source: Path | str) -> str:
     return Path(source).name.removesuffix(".toml")
 
 
-def check_plot_target(path: Path | None, source: Path | str,
-                      figures: int | None = 1) -> PlotTarget | None:
+def check_plot_target(
+    path: Path | None, source: Path | str, figures: int | None = 1
+) -> PlotTarget | None:
     """Before any work: read ``--plot``, check its format and that it can be written.
 
     A path with a suffix that is not an existing folder is a file: its suffix must be a
@@ -305,11 +307,17 @@ def check_plot_target(path: Path | None, source: Path | str,
         suffix = path.suffix.lstrip(".").lower()
         formats = figure_formats()
         if suffix not in formats:
-            fail(f"--plot {path}: unknown figure format {suffix!r} (matplotlib saves "
-                 f"{', '.join(sorted(formats))}); or give a folder", EXIT_BAD_INPUT)
+            fail(
+                f"--plot {path}: unknown figure format {suffix!r} (matplotlib saves "
+                f"{', '.join(sorted(formats))}); or give a folder",
+                EXIT_BAD_INPUT,
+            )
         if figures != 1:
-            fail(f"--plot {path}: this command draws several figures; give a folder (they "
-                 f"are written as {stem}_FIGURE.png)", EXIT_BAD_INPUT)
+            fail(
+                f"--plot {path}: this command draws several figures; give a folder (they "
+                f"are written as {stem}_FIGURE.png)",
+                EXIT_BAD_INPUT,
+            )
         check_output_file(path, "--plot")
         return PlotTarget(path, True, stem)
     check_output_folder(path, "--plot")

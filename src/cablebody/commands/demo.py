@@ -96,8 +96,9 @@ def case_progress(index: int, total: int, name: str, analysis: str) -> Iterator[
     typer.echo(f"{outcome['status']} ({time.perf_counter() - start:.1f} s)", err=True)
 
 
-def record_failure(progress: dict, name: str, analysis: str, error: Exception,
-                   summaries: dict, failures: list[str]) -> str:
+def record_failure(
+    progress: dict, name: str, analysis: str, error: Exception, summaries: dict, failures: list[str]
+) -> str:
     """A case that failed in a section: marked in its progress line, its summary entry and
     the report's failures; returns the one-line message for the section's text."""
     progress["status"] = "failed"

@@ -37,8 +37,9 @@ def frequency_section(directory: Path, names: Sequence[str]):
             try:
                 result = frequency(case)
             except CablebodyError as error:  # reported in the section; the demo goes on
-                message = record_failure(progress, name, "frequency response", error, summaries,
-                                         failures)
+                message = record_failure(
+                    progress, name, "frequency response", error, summaries, failures
+                )
                 lines.append(f"* {name}: failed: {message}")
                 continue
             figures += save_figures(frequency_figures(result, name), directory, name)

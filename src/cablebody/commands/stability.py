@@ -94,8 +94,9 @@ def format_roots(result: StabilityResult, source, critical: dict | None = None) 
     return "\n".join(lines)
 
 
-def write_plots(result: StabilityResult, plot: PlotTarget,
-                critical: dict | None = None) -> list[Path]:
+def write_plots(
+    result: StabilityResult, plot: PlotTarget, critical: dict | None = None
+) -> list[Path]:
     """Zero-curve root plots, Fig. 13 (real part against cable length), loci and modes, one
     file each (:data:`FIGURES`); returns the paths."""
     import numpy as np
@@ -128,8 +129,12 @@ def write_plots(result: StabilityResult, plot: PlotTarget,
     locus = root_locus(result.case, "cable.length", lengths, region=result.lateral.region)
     for name in FAMILIES:
         figure = new_figure((6, 6))
-        plot_real_part(locus, name, None if critical is None else critical[name],
-                       ax=figure.subplots(2, 1, sharex=True))
+        plot_real_part(
+            locus,
+            name,
+            None if critical is None else critical[name],
+            ax=figure.subplots(2, 1, sharex=True),
+        )
         save(figure, f"{name}_real_part_against_length")
         figure = new_figure((6, 5))
         plot_locus(locus, name, ax=figure.add_subplot())
@@ -141,8 +146,9 @@ def command(
     case_file: CaseFileArgument,
     json_output: Annotated[
         bool,
-        typer.Option("--json", metavar=FLAG,
-                     help="Print the roots as JSON (1/s, Hz) instead of the table."),
+        typer.Option(
+            "--json", metavar=FLAG, help="Print the roots as JSON (1/s, Hz) instead of the table."
+        ),
     ] = False,
     critical_length: Annotated[
         bool,

@@ -49,8 +49,7 @@ def stability_section(directory: Path, names: Sequence[str]):
                 lengths = np.geomspace(*bounds, 25)
                 locus = root_locus(case, "cable.length", lengths, region=result.lateral.region)
             except CablebodyError as error:  # reported in the section; the demo goes on
-                message = record_failure(progress, name, "stability", error, summaries,
-                                         failures)
+                message = record_failure(progress, name, "stability", error, summaries, failures)
                 lines.append(f"* {name}: failed: {message}")
                 continue
             entry = result.summary()

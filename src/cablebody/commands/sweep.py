@@ -96,8 +96,9 @@ def command(
     ] = None,
     resume: Annotated[
         bool,
-        typer.Option("--resume", metavar=FLAG,
-                     help="Compute only the points the checkpoint lacks."),
+        typer.Option(
+            "--resume", metavar=FLAG, help="Compute only the points the checkpoint lacks."
+        ),
     ] = False,
     keep_checkpoint: Annotated[
         bool,
@@ -119,8 +120,9 @@ def command(
     ] = None,
     json_output: Annotated[
         bool,
-        typer.Option("--json", metavar=FLAG,
-                     help="Print points, failed, failures, out (and plot) as JSON."),
+        typer.Option(
+            "--json", metavar=FLAG, help="Print points, failed, failures, out (and plot) as JSON."
+        ),
     ] = False,
 ) -> None:
     """Run the analysis of SWEEP at every point of its parameters.
@@ -140,8 +142,7 @@ def command(
     path, example = _sweep_path(sweep_file)
     try:
         spec = read_sweep_file(path)
-        grid, analysis, _ = prepare(spec.case, spec.parameters, spec.analysis,
-                                    spec.outputs or None)
+        grid, analysis, _ = prepare(spec.case, spec.parameters, spec.analysis, spec.outputs or None)
         runner = make_executor(
             executor or spec.executor, workers or spec.workers, dask or spec.address
         )
@@ -149,21 +150,25 @@ def command(
             dims = ("point",) if grid.explicit else grid.parameters
             sweep_plot_kind(dims, analysis.name)
     except InputError as error:
-        fail(str(error) if str(error).startswith(str(path)) else f"{sweep_file}: {error}",
-             EXIT_BAD_INPUT)
+        fail(
+            str(error) if str(error).startswith(str(path)) else f"{sweep_file}: {error}",
+            EXIT_BAD_INPUT,
+        )
     except ValueError as error:  # no plot for this many parameters
         fail(f"--plot {plot}: {error}", EXIT_BAD_INPUT)
     if out is None:
-        out = (spec.out if spec.out is not None and not example
-               else Path(f"{case_name(sweep_file)}.nc") if example
-               else path.with_suffix(".nc"))
+        out = (
+            spec.out
+            if spec.out is not None and not example
+            else Path(f"{case_name(sweep_file)}.nc")
+            if example
+            else path.with_suffix(".nc")
+        )
     check_output_file(out)
-    folder = checkpoint or (spec.checkpoint if not example else None) or \
-        out.with_suffix(".points")
+    folder = checkpoint or (spec.checkpoint if not example else None) or out.with_suffix(".points")
     check_output_folder(folder, "--checkpoint")
     if resume and not (folder / "sweep.json").is_file():
-        typer.echo(f"warning: --resume: no checkpoint in {folder}; computing every point",
-                   err=True)
+        typer.echo(f"warning: --resume: no checkpoint in {folder}; computing every point", err=True)
     try:
         dataset = sweep(
             spec.case,

@@ -52,8 +52,9 @@ class QuasiStaticBand:
     below_range: bool = False
 
     @classmethod
-    def of(cls, omega: np.ndarray, impedance: np.ndarray, static: np.ndarray,
-           tolerance: float) -> QuasiStaticBand:
+    def of(
+        cls, omega: np.ndarray, impedance: np.ndarray, static: np.ndarray, tolerance: float
+    ) -> QuasiStaticBand:
         scale = np.sqrt(np.abs(np.outer(np.diag(static), np.diag(static))))
         scale = np.where(scale > 0, scale, np.max(np.abs(static)) or 1.0)
         deviation = np.max(np.abs(impedance - static[None]) / scale[None], axis=(1, 2))
@@ -147,8 +148,9 @@ class FrequencyResult:
         """
         if not 0 < tolerance < 1:
             raise InputError(f"quasi_static_band: tolerance must be in (0, 1), got {tolerance!r}")
-        return QuasiStaticBand.of(self.omega, self.impedance, self.cable.static_impedance,
-                                  tolerance)
+        return QuasiStaticBand.of(
+            self.omega, self.impedance, self.cable.static_impedance, tolerance
+        )
 
     def summary(self) -> dict[str, Any]:
         """The JSON of ``cablebody frequency --json``: ``{"frequencies": [...]}``."""

@@ -55,8 +55,11 @@ def frequency(
         When the equilibrium or the linearised cable has no answer.
     """
     if omega is not None:
-        overrides = {**overrides, "values": tuple(np.atleast_1d(np.asarray(omega, float))),
-                     "range": None}
+        overrides = {
+            **overrides,
+            "values": tuple(np.atleast_1d(np.asarray(omega, float))),
+            "range": None,
+        }
     elif "values" in overrides or "range" in overrides:
         overrides = {"range": None, "values": None, **overrides}
     case = apply_overrides(case, "frequency", overrides)
@@ -65,9 +68,7 @@ def frequency(
         raise CaseError("frequency: give the frequencies (a [frequency] section or omega=)")
     omega = settings.angular_frequencies()
     if case.buoy is not None and case.configuration is not Configuration.TWO_POINT:
-        raise NotApplicableError(
-            "buoy: a [buoy] is moored by a line between [ends] (its fairlead)"
-        )
+        raise NotApplicableError("buoy: a [buoy] is moored by a line between [ends] (its fairlead)")
     if case.configuration is Configuration.TOWED:
         raise NotApplicableError(
             "frequency: the force operators need an anchored bottom end ([ends] or [tether]);"

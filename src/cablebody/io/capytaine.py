@@ -171,8 +171,7 @@ def _check(dataset: xr.Dataset, source: str) -> None:
             raise InputError(f"{source}: no variable {name!r} ({_EXPECTED})")
     if not any(name in dataset for name in _FORCES):
         raise InputError(
-            f"{source}: no exciting force, neither {' nor '.join(map(repr, _FORCES))} "
-            f"({_EXPECTED})"
+            f"{source}: no exciting force, neither {' nor '.join(map(repr, _FORCES))} ({_EXPECTED})"
         )
     for coordinate in ("radiating_dof", "influenced_dof"):
         present = [str(d) for d in np.atleast_1d(dataset[coordinate].values)]

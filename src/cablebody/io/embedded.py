@@ -153,6 +153,7 @@ def copy_examples(directory: str | Path, overwrite: bool = False) -> list[Path]:
         for source, target in zip(sources, targets, strict=True):
             shutil.copyfile(source, target)
     except OSError as error:
-        raise InputError(f"{directory}: cannot write the examples ({error.strerror or error})") \
-            from None
+        raise InputError(
+            f"{directory}: cannot write the examples ({error.strerror or error})"
+        ) from None
     return targets

@@ -24,10 +24,7 @@ __all__ = ["MAX_ROWS", "case_label", "format_value", "summary_table", "to_html"]
 #: Rows shown of a list of records (a long frequency response); the rest are counted.
 MAX_ROWS = 12
 
-_STYLE = (
-    "border-collapse:collapse;margin:0.2em 0;font-size:0.9em;"
-    "font-variant-numeric:tabular-nums"
-)
+_STYLE = "border-collapse:collapse;margin:0.2em 0;font-size:0.9em;font-variant-numeric:tabular-nums"
 _CELL = "padding:0.15em 0.6em;border:1px solid #ccc;text-align:left;vertical-align:top"
 
 

@@ -156,9 +156,7 @@ def map_dataset(
             data[f"{quantity}_{name}"] = (dims, values[quantity])
     data["error"] = (dims, np.asarray(errors, dtype=str))
     coords = {path: (path, values) for path, values in zip(dims, coordinates, strict=True)}
-    declared = {
-        path: Variable(unit, path) for path, unit in zip(dims, units, strict=True)
-    }
+    declared = {path: Variable(unit, path) for path, unit in zip(dims, units, strict=True)}
     attrs = {
         "title": "cablebody stability map",
         "analysis": "stability",

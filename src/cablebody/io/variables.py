@@ -130,23 +130,47 @@ VARIABLES = MappingProxyType(
 #: The SI unit of every number a result's ``summary()`` (the CLI's ``--json``) and the
 #: demo's ``summary.json`` give, by key (CF strings; ``"1"``: dimensionless or a count).
 #: :func:`summary_units` reads it; a key of a summary that is not here has no unit entry.
-SUMMARY_UNITS = MappingProxyType({
-    # statics
-    "top_tension": "N", "bottom_tension": "N", "top_angle": "rad", "bottom_angle": "rad",
-    "layback": "m", "depth": "m", "length_on_seabed": "m",
-    # stability
-    "real": "1/s", "imag": "1/s", "frequency_hz": "Hz", "damping_ratio": "1",
-    "critical_length": "m", "critical_speed": "m/s", "critical_frequency_hz": "Hz",
-    # frequency
-    "omega": "rad/s", "quasi_static_stiffness": "N/m", "natural_frequencies": "rad/s",
-    "heave_natural_frequency": "rad/s", "heave_sign_change": "rad/s",
-    "surge_sign_change": "rad/s", "frequencies": "1",
-    # transient
-    "final_top_tension": "N", "final_top_angle": "rad", "max_top_tension": "N",
-    "min_top_tension": "N", "settling_time": "s", "end_time": "s", "elements": "1",
-    "slack_events": "1", "statics_final_top_tension": "N", "statics_final_top_angle": "rad",
-    "vaz_patel_final_top_tension": "N", "vaz_patel_final_angle": "rad",
-})
+SUMMARY_UNITS = MappingProxyType(
+    {
+        # statics
+        "top_tension": "N",
+        "bottom_tension": "N",
+        "top_angle": "rad",
+        "bottom_angle": "rad",
+        "layback": "m",
+        "depth": "m",
+        "length_on_seabed": "m",
+        # stability
+        "real": "1/s",
+        "imag": "1/s",
+        "frequency_hz": "Hz",
+        "damping_ratio": "1",
+        "critical_length": "m",
+        "critical_speed": "m/s",
+        "critical_frequency_hz": "Hz",
+        # frequency
+        "omega": "rad/s",
+        "quasi_static_stiffness": "N/m",
+        "natural_frequencies": "rad/s",
+        "heave_natural_frequency": "rad/s",
+        "heave_sign_change": "rad/s",
+        "surge_sign_change": "rad/s",
+        "frequencies": "1",
+        # transient
+        "final_top_tension": "N",
+        "final_top_angle": "rad",
+        "max_top_tension": "N",
+        "min_top_tension": "N",
+        "settling_time": "s",
+        "end_time": "s",
+        "elements": "1",
+        "slack_events": "1",
+        "statics_final_top_tension": "N",
+        "statics_final_top_angle": "rad",
+        "vaz_patel_final_top_tension": "N",
+        "vaz_patel_final_angle": "rad",
+    }
+)
 
 
 def summary_units(summary) -> dict[str, str]:

@@ -76,8 +76,7 @@ def _x_coordinate(dataset, dim: str):
     return dataset[dataset.attrs["parameters"].split()[0]]
 
 
-def plot_sweep_line(dataset, outputs=None, ax: Axes | None = None, *,
-                    title: str | None = None):
+def plot_sweep_line(dataset, outputs=None, ax: Axes | None = None, *, title: str | None = None):
     """Outputs against the first swept parameter; with a second parameter, one line per
     value of it (colour) and a legend. Failed points are marked on the axis.
 
@@ -101,14 +100,17 @@ def plot_sweep_line(dataset, outputs=None, ax: Axes | None = None, *,
         outputs = [n for n in names if dataset[n].attrs.get("units", "") == units]
     styles = ("-", "--", ":", "-.")
     if len(dims) == 1:
-        series = [(name, None, dataset[name].values, dataset["error"].values)
-                  for name in outputs]
+        series = [(name, None, dataset[name].values, dataset["error"].values) for name in outputs]
     else:
         second = dataset[dims[1]]
         unit = second.attrs.get("units", "")
         series = [
-            (name, f"{second.attrs.get('long_name', dims[1])} = {value:.4g} {unit}".rstrip(),
-             dataset[name].values[:, k], dataset["error"].values[:, k])
+            (
+                name,
+                f"{second.attrs.get('long_name', dims[1])} = {value:.4g} {unit}".rstrip(),
+                dataset[name].values[:, k],
+                dataset["error"].values[:, k],
+            )
             for name in outputs
             for k, value in enumerate(second.values)
         ]
@@ -117,20 +119,34 @@ def plot_sweep_line(dataset, outputs=None, ax: Axes | None = None, *,
     failed_any = np.zeros(x.shape, bool)
     for n, (name, label, y, errors) in enumerate(series):
         output, line = divmod(n, count)
-        text = label if len(outputs) == 1 and label else (
-            name if label is None else f"{name}, {label}")
-        ax.plot(x, y, marker="o", ms=3, linestyle=styles[output % len(styles)],
-                color=colours[line], label=text)
+        text = (
+            label
+            if len(outputs) == 1 and label
+            else (name if label is None else f"{name}, {label}")
+        )
+        ax.plot(
+            x,
+            y,
+            marker="o",
+            ms=3,
+            linestyle=styles[output % len(styles)],
+            color=colours[line],
+            label=text,
+        )
         failed_any |= np.array([bool(e) for e in errors])
     if failed_any.any():
         ax.plot(x[failed_any], np.zeros(failed_any.sum()), "x", color="k", label="failed")
     ax.set_xlabel(_label(coordinate))
-    ax.set_ylabel(_label(dataset[outputs[0]]) if len(outputs) == 1 else
-                  f"({dataset[outputs[0]].attrs.get('units', '') or '-'})")
+    ax.set_ylabel(
+        _label(dataset[outputs[0]])
+        if len(outputs) == 1
+        else f"({dataset[outputs[0]].attrs.get('units', '') or '-'})"
+    )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title(_title(dataset, title, f"{dataset.attrs.get('analysis', 'sweep')} sweep"),
-                 fontsize=10)
+    ax.set_title(
+        _title(dataset, title, f"{dataset.attrs.get('analysis', 'sweep')} sweep"), fontsize=10
+    )
     return ax
 
 
@@ -169,8 +185,8 @@ def stability_colormap(unstable_below: bool = True):
     from matplotlib.colors import ListedColormap
 
     source = colormaps["RdBu"]
-    red = source(np.linspace(0.0, 0.32, 128))     # dark red .. light red
-    blue = source(np.linspace(0.52, 1.0, 128))    # near white .. dark blue
+    red = source(np.linspace(0.0, 0.32, 128))  # dark red .. light red
+    blue = source(np.linspace(0.52, 1.0, 128))  # near white .. dark blue
     colours = np.vstack([red, blue]) if unstable_below else np.vstack([blue[::-1], red[::-1]])
     return ListedColormap(colours, name="cablebody_stability" + ("" if unstable_below else "_r"))
 
@@ -202,8 +218,9 @@ def unstable_cells(dataset, family: str = "lateral") -> np.ndarray:
         return np.isfinite(colour) & (colour > 0)
 
 
-def plot_sweep_stability_map(dataset, family: str = "lateral", ax: Axes | None = None, *,
-                             title: str | None = None):
+def plot_sweep_stability_map(
+    dataset, family: str = "lateral", ax: Axes | None = None, *, title: str | None = None
+):
     """Stable / unstable over two parameters, coloured by the least damping.
 
     The colour is the damping ratio of the least-damped root (``damping_ratio_<family>``,
@@ -238,9 +255,14 @@ def plot_sweep_stability_map(dataset, family: str = "lateral", ax: Axes | None =
     high = max(float(finite.max()) if finite.size else spread, 1e-9 * spread)
     damping = name.startswith("damping")
     norm = TwoSlopeNorm(vcenter=0.0, vmin=low, vmax=high)
-    mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(values).T,
-                         cmap=stability_colormap(unstable_below=damping), norm=norm,
-                         shading="flat")
+    mesh = ax.pcolormesh(
+        x_edges,
+        y_edges,
+        np.ma.masked_invalid(values).T,
+        cmap=stability_colormap(unstable_below=damping),
+        norm=norm,
+        shading="flat",
+    )
     colourbar = ax.figure.colorbar(mesh, ax=ax)
     colourbar.set_ticks(np.unique(np.array([low, 0.5 * low, 0.0, 0.5 * high, high])))
     what = "damping ratio" if damping else "real part"
@@ -248,16 +270,27 @@ def plot_sweep_stability_map(dataset, family: str = "lateral", ax: Axes | None =
     colourbar.set_label(f"{family} {what} of the least-damped root ({units})")
     unstable = unstable_cells(dataset, family)
     cells = [
-        Rectangle((x_edges[i], y_edges[j]), x_edges[i + 1] - x_edges[i],
-                  y_edges[j + 1] - y_edges[j])
+        Rectangle(
+            (x_edges[i], y_edges[j]), x_edges[i + 1] - x_edges[i], y_edges[j + 1] - y_edges[j]
+        )
         for i, j in zip(*np.nonzero(unstable), strict=True)
     ]
     if cells:
-        hatch = PatchCollection(cells, facecolor="none", edgecolor="0.15", hatch="//",
-                                linewidth=0.0, gid="unstable", label="unstable")
+        hatch = PatchCollection(
+            cells,
+            facecolor="none",
+            edgecolor="0.15",
+            hatch="//",
+            linewidth=0.0,
+            gid="unstable",
+            label="unstable",
+        )
         ax.add_collection(hatch)
-        ax.add_collection(LineCollection(_boundary(unstable, x_edges, y_edges),
-                                         colors="k", linewidths=1.2, gid="neutral"))
+        ax.add_collection(
+            LineCollection(
+                _boundary(unstable, x_edges, y_edges), colors="k", linewidths=1.2, gid="neutral"
+            )
+        )
     failed = np.array([[bool(e) for e in row] for row in dataset["error"].values])
     if failed.any():
         i, j = np.nonzero(failed)
@@ -268,13 +301,15 @@ def plot_sweep_stability_map(dataset, family: str = "lateral", ax: Axes | None =
         from matplotlib.patches import Patch
 
         handles = [Patch(facecolor="none", edgecolor="0.15", hatch="//", label="unstable")]
-        handles = (handles if cells else []) + [h for h in ax.get_lines()
-                                                 if h.get_label() == "failed"]
+        handles = (handles if cells else []) + [
+            h for h in ax.get_lines() if h.get_label() == "failed"
+        ]
         ax.legend(handles=handles, fontsize=8, loc="best")
     ax.set_xlabel(_label(dataset[x_dim]))
     ax.set_ylabel(_label(dataset[y_dim]))
-    ax.set_title(_title(dataset, title, f"{family} stability (red, hatched: unstable)"),
-                 fontsize=10)
+    ax.set_title(
+        _title(dataset, title, f"{family} stability (red, hatched: unstable)"), fontsize=10
+    )
     return ax
 
 
@@ -304,8 +339,12 @@ def plot_sweep(dataset, ax: Axes | None = None, **kwargs):
     Keywords go to :func:`plot_sweep_stability_map` (``family``, ``title``) or
     :func:`plot_sweep_line` (``outputs``, ``title``).
     """
-    kind = sweep_plot_kind(dataset["error"].dims, dataset.attrs.get("analysis", "stability"
-                           if any(n.startswith("margin_") for n in dataset) else None))
+    kind = sweep_plot_kind(
+        dataset["error"].dims,
+        dataset.attrs.get(
+            "analysis", "stability" if any(n.startswith("margin_") for n in dataset) else None
+        ),
+    )
     if kind == "map":
         return plot_sweep_stability_map(dataset, ax=ax, **kwargs)
     kwargs.pop("family", None)

@@ -80,10 +80,14 @@ def _table(lines: list[str]) -> str:
     aligns += ["left"] * (len(header) - len(aligns))
 
     def row(cells: list[str], tag: str) -> str:
-        return "<tr>" + "".join(
-            f'<{tag} style="text-align:{align}">{_inline(cell)}</{tag}>'
-            for cell, align in zip(cells, aligns, strict=False)
-        ) + "</tr>"
+        return (
+            "<tr>"
+            + "".join(
+                f'<{tag} style="text-align:{align}">{_inline(cell)}</{tag}>'
+                for cell, align in zip(cells, aligns, strict=False)
+            )
+            + "</tr>"
+        )
 
     body = "".join(row(_cells(line), "td") for line in lines[2:])
     return f"<table><thead>{row(header, 'th')}</thead><tbody>{body}</tbody></table>"
@@ -157,11 +161,7 @@ def markdown_to_html(markdown: str, directory: Path, embedded: set[Path] | None 
         elif (image := _IMAGE.match(stripped)) is not None:
             flush()
             out.append(_figure(image["alt"], image["src"], directory, embedded))
-        elif (
-            stripped.startswith("|")
-            and i + 1 < len(lines)
-            and _RULE.match(lines[i + 1].strip())
-        ):
+        elif stripped.startswith("|") and i + 1 < len(lines) and _RULE.match(lines[i + 1].strip()):
             flush()
             table = [stripped]
             i += 1

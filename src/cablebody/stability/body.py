@@ -68,6 +68,7 @@ def _warn_if_added_mass_is_counted_twice(added: float, rigid: RigidBody) -> None
             stacklevel=2,
         )
 
+
 #: The coordinates (indices into q) and cable-force components (indices into x, y, z) of
 #: each of the two families (:data:`cablebody.stability.families.FAMILIES`).
 FAMILY_SLOTS: dict[str, tuple[tuple[int, int, int], tuple[int, ...]]] = {

@@ -66,8 +66,7 @@ class RootLocus:
         real part of each family at each value (1/s; None where the analysis failed), SI."""
         out: dict = {"parameter": self.parameter, "values": [float(v) for v in self.values]}
         for name in FAMILY_NAMES:
-            out[f"{name}_margin"] = [None if np.isnan(m) else float(m)
-                                     for m in self.margins(name)]
+            out[f"{name}_margin"] = [None if np.isnan(m) else float(m) for m in self.margins(name)]
         out["failures"] = {
             f"{v:.6g}": e for v, e in zip(self.values, self.errors, strict=True) if e
         }

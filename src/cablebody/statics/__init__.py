@@ -147,12 +147,14 @@ def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
         bottom = math.atan2(math.sin(bottom), -math.cos(bottom))
         top = math.atan2(math.sin(top), -math.cos(top))
         x_top = x_anchor - catenary.span
-    ends = np.array([
-        [x_anchor, x_top],
-        [z_anchor, z_anchor + catenary.height],
-        [catenary.anchor_tension, catenary.fairlead_tension],
-        [bottom, top],
-    ])
+    ends = np.array(
+        [
+            [x_anchor, x_top],
+            [z_anchor, z_anchor + catenary.height],
+            [catenary.anchor_tension, catenary.fairlead_tension],
+            [bottom, top],
+        ]
+    )
     ends.flags.writeable = False  # the result's own array: no copy needed to freeze it
     profile = PiecewiseProfile(
         [(0.0, case.cable.length, catenary.profile)], offset=(x_anchor, z_anchor), mirror=mirror

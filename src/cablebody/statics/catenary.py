@@ -356,8 +356,10 @@ class CatenarySolution:
         """
         H = self.horizontal_tension
         grounded = self.length_on_seabed
-        points = [(0.0, 0.0, self.anchor_tension), (self.length, self.height,
-                                                     self.fairlead_tension)]
+        points = [
+            (0.0, 0.0, self.anchor_tension),
+            (self.length, self.height, self.fairlead_tension),
+        ]
         if grounded > 0.0:
             points.append((grounded, 0.0, H))
         if self.weight != 0.0 and H > 0.0:

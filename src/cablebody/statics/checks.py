@@ -98,8 +98,9 @@ class Extremes:
     def of_samples(cls, s: np.ndarray, z: np.ndarray, tension: np.ndarray) -> Extremes:
         """From samples along the line (arrays of shape (n,): m, m, N)."""
         low, most = int(np.argmin(z)), int(np.argmax(tension))
-        return cls(float(z[low]), float(s[low]), float(np.max(z)), float(tension[most]),
-                   float(s[most]))
+        return cls(
+            float(z[low]), float(s[low]), float(np.max(z)), float(tension[most]), float(s[most])
+        )
 
     @classmethod
     def of_points(cls, points) -> Extremes:

@@ -48,8 +48,9 @@ class PointRecord:
     @classmethod
     def from_json(cls, text: str) -> PointRecord:
         data = json.loads(text)
-        return cls(int(data["index"]), {k: float(v) for k, v in data["values"].items()},
-                   str(data["error"]))
+        return cls(
+            int(data["index"]), {k: float(v) for k, v in data["values"].items()}, str(data["error"])
+        )
 
 
 @dataclass(frozen=True)
@@ -117,8 +118,9 @@ class Checkpoint:
             try:
                 self._points.mkdir(parents=True, exist_ok=True)
             except OSError as error:
-                raise CaseError(f"{self.folder}: cannot make the checkpoint folder "
-                                f"({error.strerror or error})") from None
+                raise CaseError(
+                    f"{self.folder}: cannot make the checkpoint folder ({error.strerror or error})"
+                ) from None
         if self._manifest:
             _atomic_write(self.folder / "sweep.json", json.dumps(self._manifest))
             self._manifest.clear()

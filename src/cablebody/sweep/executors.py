@@ -126,7 +126,7 @@ class ProcessExecutor(Executor):
                     raise CaseError(
                         "processes: the worker processes died twice before returning any "
                         "point (killed at start, e.g. out of memory, or a script that starts "
-                        f"the sweep outside its `if __name__ == \"__main__\":` block); "
+                        f'the sweep outside its `if __name__ == "__main__":` block); '
                         f"{_GUARD_ADVICE}"
                     ) from None
                 if broken > self.restarts:
@@ -187,7 +187,9 @@ class DaskExecutor(Executor):
             )
             try:
                 cluster = distributed.LocalCluster(
-                    n_workers=self.workers, threads_per_worker=1, processes=True,
+                    n_workers=self.workers,
+                    threads_per_worker=1,
+                    processes=True,
                     dashboard_address=None,
                 )
             except RuntimeError as error:  # "Nanny failed to start", a worker died at start
@@ -200,8 +202,9 @@ class DaskExecutor(Executor):
             try:
                 client = distributed.Client(client_target, timeout="20s")
             except OSError as error:
-                raise CaseError(f"dask: cannot reach the scheduler {self.address} ({error})") \
-                    from None
+                raise CaseError(
+                    f"dask: cannot reach the scheduler {self.address} ({error})"
+                ) from None
             with client:
                 futures = {
                     client.submit(function, task, pure=False, retries=2): key
@@ -254,7 +257,7 @@ def check_main_module(executor: str, start_method: str | None) -> None:
         # would raise "bootstrapping phase" RuntimeError); stop it with one line.
         raise SystemExit(
             f"error: {path or 'the script'} starts a sweep (executor {executor!r}) outside "
-            "its `if __name__ == \"__main__\":` block, so each worker process, which "
+            'its `if __name__ == "__main__":` block, so each worker process, which '
             f"re-imports it, would start the sweep again; {_GUARD_ADVICE}"
         )
     if path is None or not str(path).endswith(".py"):
@@ -265,7 +268,7 @@ def check_main_module(executor: str, start_method: str | None) -> None:
         return
     if not _GUARD.search(source):
         raise CaseError(
-            f"executor {executor!r}: {path} has no `if __name__ == \"__main__\":` block, so "
+            f'executor {executor!r}: {path} has no `if __name__ == "__main__":` block, so '
             "each worker process, which re-imports it, would run the sweep again; "
             f"{_GUARD_ADVICE}"
         )

@@ -35,8 +35,19 @@ from ..case import Case, CaseError, load_case
 
 __all__ = ["SweepFile", "read_sweep_file"]
 
-_KEYS = {"case", "analysis", "outputs", "executor", "workers", "dask", "out", "checkpoint",
-         "parameters", "points", "options"}
+_KEYS = {
+    "case",
+    "analysis",
+    "outputs",
+    "executor",
+    "workers",
+    "dask",
+    "out",
+    "checkpoint",
+    "parameters",
+    "points",
+    "options",
+}
 
 
 @dataclass(frozen=True)
@@ -75,15 +86,17 @@ def read_sweep_file(path: str | Path) -> SweepFile:
     if unknown:
         raise CaseError(f"{path}: unknown key {unknown[0]!r} (expected {', '.join(sorted(_KEYS))})")
     if "case" not in data:
-        raise CaseError(f"{path}: case: name the case file, e.g. case = \"towed.toml\"")
+        raise CaseError(f'{path}: case: name the case file, e.g. case = "towed.toml"')
     if ("parameters" in data) == ("points" in data):
-        raise CaseError(f"{path}: give either [parameters] (a full grid) or [[points]], not "
-                        "both or neither")
+        raise CaseError(
+            f"{path}: give either [parameters] (a full grid) or [[points]], not both or neither"
+        )
     folder = path.parent
     try:
         case = load_case(folder / str(data["case"]))
         parameters = (
-            _flatten(data["parameters"]) if "parameters" in data
+            _flatten(data["parameters"])
+            if "parameters" in data
             else [_flatten(p) for p in _list_of_tables(data["points"])]
         )
         outputs = data.get("outputs", [])
@@ -97,8 +110,11 @@ def read_sweep_file(path: str | Path) -> SweepFile:
             raise CaseError("options: expected a table")
     except CaseError as error:
         message = str(error)
-        raise CaseError(message if message.startswith(str(folder)) or message.startswith(
-            str(path)) else f"{path}: {message}") from None
+        raise CaseError(
+            message
+            if message.startswith(str(folder)) or message.startswith(str(path))
+            else f"{path}: {message}"
+        ) from None
     return SweepFile(
         source=path,
         case=case,

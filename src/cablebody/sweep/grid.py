@@ -61,8 +61,8 @@ class SweepGrid:
             paths.append(path)
             values.append(given)
         coordinates = tuple(
-            np.array([_si_value(case, p, v) for v in vs]) for p, vs in zip(paths, values,
-                                                                            strict=True)
+            np.array([_si_value(case, p, v) for v in vs])
+            for p, vs in zip(paths, values, strict=True)
         )
         units = tuple(_units(case, p, c[0]) for p, c in zip(paths, coordinates, strict=True))
         return cls(tuple(paths), tuple(values), False, coordinates, units)
@@ -83,8 +83,8 @@ class SweepGrid:
             case.replace(dict(point))  # the combination must make a case
         values = tuple(tuple(point[p] for point in points) for p in paths)
         coordinates = tuple(
-            np.array([_si_value(case, p, v) for v in vs]) for p, vs in zip(paths, values,
-                                                                            strict=True)
+            np.array([_si_value(case, p, v) for v in vs])
+            for p, vs in zip(paths, values, strict=True)
         )
         units = tuple(_units(case, p, c[0]) for p, c in zip(paths, coordinates, strict=True))
         return cls(paths, values, True, coordinates, units)

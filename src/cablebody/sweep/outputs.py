@@ -71,6 +71,7 @@ class Analysis:
 
 # --- statics -----------------------------------------------------------------------------
 
+
 def _run_statics(case, options):
     from ..statics import statics
 
@@ -98,6 +99,7 @@ _STATICS = {
 
 
 # --- stability ---------------------------------------------------------------------------
+
 
 def _run_stability(case, options):
     from ..stability import stability
@@ -136,15 +138,18 @@ for _family in ("longitudinal", "lateral"):
                 _critical_length(_family), "m", f"critical cable length, {_family} family"
             ),
             f"real_{_family}": Output(
-                _least_damped(_family, "real"), "1/s",
+                _least_damped(_family, "real"),
+                "1/s",
                 f"real part of the least-damped {_family} root (negative: stable)",
             ),
             f"imag_{_family}": Output(
-                _least_damped(_family, "imag"), "rad/s",
+                _least_damped(_family, "imag"),
+                "rad/s",
                 f"imaginary part of the least-damped {_family} root",
             ),
             f"damping_ratio_{_family}": Output(
-                _least_damped(_family, "damping_ratio"), "",
+                _least_damped(_family, "damping_ratio"),
+                "",
                 f"damping ratio of the least-damped {_family} root",
             ),
             f"stable_{_family}": Output(
@@ -158,6 +163,7 @@ _STABILITY["critical_length"] = Output(
 
 
 # --- frequency response ------------------------------------------------------------------
+
 
 def _run_frequency(case, options):
     from ..frequency import frequency
@@ -181,7 +187,8 @@ def _operator(row: int, column: int, part: str):
 
 _FREQUENCY = {
     f"{name}_{part}": Output(
-        _operator(row, column, part), "N s/m",
+        _operator(row, column, part),
+        "N s/m",
         f"{part} of the force-velocity operator {name} at the sweep's frequency",
     )
     for name, (row, column) in _COMPONENTS.items()
@@ -190,6 +197,7 @@ _FREQUENCY = {
 
 
 # --- transient ---------------------------------------------------------------------------
+
 
 def _run_transient(case, options):
     from ..transient import transient
@@ -236,6 +244,4 @@ def analysis_named(analysis: str | Analysis) -> Analysis:
     try:
         return ANALYSES[analysis]
     except KeyError:
-        raise CaseError(
-            f"analysis: {analysis!r} is not one of {', '.join(ANALYSES)}"
-        ) from None
+        raise CaseError(f"analysis: {analysis!r} is not one of {', '.join(ANALYSES)}") from None

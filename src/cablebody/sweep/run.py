@@ -121,8 +121,13 @@ def sweep(
     size = chunk or max(1, min(16, math.ceil(len(missing) / (8 * runner.workers))))
     label = chosen if isinstance(analysis, Analysis) else chosen.name
     tasks = {
-        start: PointTask(case, label, names, options,
-                         tuple((i, grid.changes(i)) for i in missing[start:start + size]))
+        start: PointTask(
+            case,
+            label,
+            names,
+            options,
+            tuple((i, grid.changes(i)) for i in missing[start : start + size]),
+        )
         for start in range(0, len(missing), size)
     }
     bar = _bar(grid.size, len(records), f"{chosen.name} sweep", progress)
