@@ -11,7 +11,7 @@ import numpy as np
 from .._frozen import freeze_arrays, read_only
 from ..case import Case, Configuration
 
-__all__ = ["Segments", "StaticsResult"]
+__all__ = ["Joint", "Segments", "StaticsResult"]
 
 # A profile maps unstretched arc lengths s (m, from the bottom end) to the rows
 # (x, z, tension, angle), shape (4, len(s)).
@@ -53,6 +53,55 @@ class Segments:
         from ..io.statics import segments_dataset
 
         return segments_dataset(self)
+
+
+@dataclass(frozen=True)
+class Joint:
+    """A point of the line where its properties or loads change: a joint between sections,
+    or an attachment (clump weight, float, mid-line body).
+
+    Attributes
+    ----------
+    s : float
+        Arc length from the bottom end, m.
+    kind : str
+        ``"joint"`` (between two sections), or the attachment's ``"mass"``, ``"float"`` or
+        ``"body"``.
+    name : str
+        ``"joint 0-1"`` (between sections 0 and 1) or the attachment's name.
+    position : (3,) ndarray
+        ``(x, y, z)``, m.
+    tension_below, tension_above : float
+        Effective tension just below and just above the point, N (equal at a plain joint;
+        an attachment's load makes them differ).
+    """
+
+    s: float
+    kind: str
+    name: str
+    position: np.ndarray
+    tension_below: float
+    tension_above: float
+
+    @property
+    def tension(self) -> float:
+        """The larger of the two tensions at the point, N (the one a connector must carry)."""
+        return max(self.tension_below, self.tension_above)
+
+    def summary(self) -> dict:
+        """``{"s", "x", "y", "z", "tension", ...}`` in SI, for ``statics --json``."""
+        x, y, z = (float(v) for v in self.position)
+        return {
+            "s": float(self.s),
+            "kind": self.kind,
+            "name": self.name,
+            "x": x,
+            "y": y,
+            "z": z,
+            "tension": self.tension,
+            "tension_below": float(self.tension_below),
+            "tension_above": float(self.tension_above),
+        }
 
 
 @dataclass(frozen=True)
@@ -143,6 +192,49 @@ class StaticsResult:
     def angle(self) -> np.ndarray:
         """Tangent angle at the samples from +x, rad, shape (n,)."""
         return self._sampled[3]
+
+    # ----------------------------------------------------------------- in three dimensions
+    @property
+    def line(self):
+        """The SI record of the case's line (:class:`cablebody.line.Line`)."""
+        from ..line import line_of
+
+        return line_of(self.case)
+
+    @property
+    def planar(self) -> bool:
+        """True when the equilibrium lies in the vertical plane ``y = const`` (x-z)."""
+        return self.line.planar
+
+    @cached_property
+    def y(self) -> np.ndarray:
+        """Lateral position of the samples, m, shape (n,) (constant for a planar line)."""
+        y0 = 0.0 if self.line.bottom is None else float(self.line.bottom[1])
+        return read_only(np.full(self.arc_length.shape, y0))
+
+    @cached_property
+    def tangent(self) -> np.ndarray:
+        """Unit tangent at the samples, bottom to top, shape (n, 3)."""
+        angle = self.angle
+        return read_only(np.stack([np.cos(angle), np.zeros_like(angle), np.sin(angle)], axis=1))
+
+    @cached_property
+    def joints(self) -> tuple[Joint, ...]:
+        """Every section joint and attachment, bottom to top (:class:`Joint`)."""
+        return ()
+
+    @property
+    def touchdown(self) -> np.ndarray | None:
+        """``(x, y, z)`` where the line leaves the seabed, m (None if none rests on it)."""
+        if self.length_on_seabed <= 0.0:
+            return None
+        x, z, _, _ = self.at(self.length_on_seabed)[:, 0]
+        return read_only(np.array([x, float(self.y[0]), z]))
+
+    @property
+    def layback_y(self) -> float:
+        """Lateral distance from the bottom end to the top end, ``y_top - y_bottom``, m."""
+        return float(self.y[-1] - self.y[0])
 
     # ----------------------------------------------------------------- end values
     @property
