@@ -218,6 +218,13 @@ class StaticsResult:
         angle = self.angle
         return read_only(np.stack([np.cos(angle), np.zeros_like(angle), np.sin(angle)], axis=1))
 
+    def shape(self, s) -> np.ndarray:
+        """``(x, y, z, tension, t_x, t_y, t_z)`` at arc lengths ``s`` (m from the bottom),
+        shape (7, m): the position, effective tension and unit tangent (bottom to top)."""
+        x, z, tension, angle = self.at(s)
+        y = np.full(x.shape, 0.0 if self.line.bottom is None else float(self.line.bottom[1]))
+        return np.vstack([x, y, z, tension, np.cos(angle), np.zeros_like(x), np.sin(angle)])
+
     @cached_property
     def joints(self) -> tuple[Joint, ...]:
         """Every section joint and attachment, bottom to top (:class:`Joint`)."""
