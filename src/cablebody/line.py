@@ -27,7 +27,7 @@ from .case import Case, Configuration, xyz
 from .environment import CurrentProfile, direction
 from .loads import DragLaw
 
-__all__ = ["Line", "LineSection", "PointLoad", "Stream", "line_of"]
+__all__ = ["Line", "LineSection", "PointLoad", "Stream", "body_force", "line_of"]
 
 
 @dataclass(frozen=True)
@@ -113,13 +113,13 @@ class PointLoad:
         in the vertical plane of the stream)."""
         stream = np.asarray(stream, float)
         if self.body is not None:
-            return _body_force(self.body, density, gravity, stream)
+            return body_force(self.body, density, gravity, stream)
         speed = math.hypot(*stream)
         drag = 0.5 * density * self.drag_area * speed * stream
         return drag + np.array([0.0, 0.0, -self.net_weight])
 
 
-def _body_force(body: Body, density: float, gravity: float, stream: np.ndarray) -> np.ndarray:
+def body_force(body: Body, density: float, gravity: float, stream: np.ndarray) -> np.ndarray:
     """A body's force in a horizontal stream of any heading: its law is written for a
     stream along +x (:meth:`Body.force`); the body faces the stream, so its drag lies along
     the stream and its lift is vertical."""
