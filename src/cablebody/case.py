@@ -265,7 +265,7 @@ class Case(BaseModel):
 
         Values may carry units. A path to a section that is absent creates it.
         """
-        data = self.model_dump(exclude_none=True)
+        data = _listed(self.model_dump(exclude_none=True))
         for path, value in changes.items():
             _set_path(data, path, value, self)
         try:
@@ -274,21 +274,65 @@ class Case(BaseModel):
             raise CaseError(format_validation_error(error)) from None
 
 
+def _listed(value):
+    """``value`` with every tuple made a list, so that entries can be set by index."""
+    if isinstance(value, dict):
+        return {key: _listed(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_listed(item) for item in value]
+    return value
+
+
 def _set_path(data: dict, path: str, value: Any, case: Case) -> None:
+    """Set ``path`` (dotted; a list entry by its index, ``cable.sections.0.length``) in the
+    dumped ``data`` of ``case``.
+
+    Each key is checked against the model of the value it goes into: the case's own value
+    where there is one (a union, such as a uniform or composite cable, is then the member
+    the case holds), else the models the field's annotation allows (a section being added).
+    """
     keys = path.split(".")
-    node = data
-    model: Any = case
+    node: Any = data
+    value_here: Any = case
+    models: list = [type(case)]
     for depth, key in enumerate(keys):
-        fields = type(model).model_fields if isinstance(model, BaseModel) else None
-        if fields is not None and key not in fields:
+        where = ".".join(keys[: depth + 1])
+        if isinstance(node, list):
+            if not key.isdigit() or int(key) >= len(node):
+                raise CaseError(
+                    f"{path}: {'.'.join(keys[:depth])} is a list of {len(node)}; "
+                    f"expected an index 0 to {len(node) - 1}, got {key!r}"
+                )
+            index = int(key)
+            if depth == len(keys) - 1:
+                node[index] = copy.deepcopy(value)
+                return
+            node = node[index]
+            if isinstance(value_here, (tuple, list)):
+                value_here = value_here[index]
+                models = [type(value_here)] if isinstance(value_here, BaseModel) else models
+            continue
+        fields = {name: f for model in models for name, f in model.model_fields.items()}
+        if models and key not in fields:
+            if key == "length" and "sections" in node:
+                raise CaseError(
+                    f"{path}: a composite line's length is the sum of its sections' "
+                    f"(set {where.rsplit('.', 1)[0]}.sections.N.length)"
+                )
             raise CaseError(f"{path}: unknown field {key!r}{_suggest(key, fields)}")
         if depth == len(keys) - 1:
             node[key] = copy.deepcopy(value)
             return
         node = node.setdefault(key, {})
-        model = getattr(model, key, None) if isinstance(model, BaseModel) else None
-        if not isinstance(node, dict):
-            raise CaseError(f"{path}: {'.'.join(keys[: depth + 1])} is not a section")
+        if not isinstance(node, (dict, list)):
+            raise CaseError(f"{path}: {where} is not a section")
+        value_here = getattr(value_here, key, None)
+        if isinstance(value_here, BaseModel):
+            models = [type(value_here)]
+        elif isinstance(value_here, (tuple, list)):
+            models = []  # a list: its entries' models are found at the index
+        else:
+            models = _models_in(fields[key].annotation) if key in fields else []
 
 
 def _suggest(key: str, options) -> str:

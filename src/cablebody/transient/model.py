@@ -29,6 +29,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from ..errors import NotApplicableError
+from ..line import line_of
+from ..loads import DragLaw
 from ..speed_profiles import SpeedProfile
 from .errors import TransientError
 from .tridiagonal import solve_link_tensions
@@ -102,6 +104,7 @@ class LinkedElementModel:
     weight_per_length: float  # N/m, weight in the fluid w'
     density: float
     diameter: float
+    drag: DragLaw | None
     top: complex  # towing point in the ship frame, x + i z
     uniform_current: float | None  # m/s, or None for a depth profile
     body_mass: float
@@ -110,26 +113,42 @@ class LinkedElementModel:
 
     @classmethod
     def from_case(cls, case: Case, elements: int) -> LinkedElementModel:
-        """Discretise a towed case's cable into ``elements`` equal links."""
+        """Discretise a towed case's cable into ``elements`` equal links.
+
+        Reads the case's SI record (:func:`cablebody.line.line_of`). The model is the
+        planar, inextensible, uniform towed cable of Vaz & Patel: a composite line, an
+        attachment or a stream out of the x-z plane is refused (the general time domain is
+        issue 11's).
+        """
         if case.tow is None:
             raise NotApplicableError(
                 "the transient is for towed cases: the case needs a [tow] section"
             )
-        fluid, body = case.fluid, case.body
-        props = case.cable.properties(fluid.density, fluid.gravity)
+        line = line_of(case)
+        if not line.is_uniform:
+            raise NotApplicableError(
+                "the transient models a uniform towed cable: this line has "
+                f"{len(line.sections)} section(s) and {len(line.attachments)} attachment(s)"
+            )
+        if not line.planar:
+            raise NotApplicableError(
+                "the transient models a tow in the vertical x-z plane: this case's stream "
+                "or tow heading is not along x"
+            )
+        section, body = line.sections[0], line.end_body
+        gravity = line.gravity
         n = int(elements)
-        length = props.length / n
-        half_mass = 0.5 * props.mass_per_length * length
-        half_added = 0.5 * props.added_mass_per_length * length
+        length = section.length / n
+        half_mass = 0.5 * section.mass_per_length * length
+        half_added = 0.5 * section.added_mass_per_length * length
         body_mass = body_added = body_lift = 0.0
         if body is not None:
-            body_mass = body.weight_in_air(fluid.gravity) / fluid.gravity
+            body_mass = body.weight_in_air(gravity) / gravity
             body_added = body.added_mass or 0.0
-            body_lift = body.buoyancy_force(fluid.density, fluid.gravity) - body.weight_in_air(
-                fluid.gravity
-            )
+            body_lift = body.buoyancy_force(line.density, gravity) - body.weight_in_air(gravity)
         node_mass = np.full((n, 1), 2 * half_mass + half_added)
         node_mass[-1] = half_mass + 0.5 * half_added + body_mass + body_added
+        x_top, _, z_top = line.top
         return cls(
             case=case,
             profile=case.tow.speed_profile,
@@ -138,11 +157,12 @@ class LinkedElementModel:
             half_mass=half_mass,
             half_added_mass=half_added,
             node_mass=node_mass,
-            weight_per_length=props.weight_in_fluid,
-            density=fluid.density,
-            diameter=props.diameter,
-            top=complex(case.tow.point[0], case.tow.point[1]),
-            uniform_current=(float(fluid.current_at(0.0)) if fluid.has_uniform_current else None),
+            weight_per_length=section.weight_in_fluid,
+            density=line.density,
+            diameter=section.diameter,
+            drag=section.drag,
+            top=complex(x_top, z_top),
+            uniform_current=(float(line.stream.current(0.0)[0]) if line.stream.uniform else None),
             body_mass=body_mass,
             body_added_mass=body_added,
             body_net_lift=body_lift,
@@ -157,7 +177,7 @@ class LinkedElementModel:
         """Stream velocity along +x at height ``z`` (earth frame), m/s."""
         if self.uniform_current is not None:
             return self.uniform_current
-        return self.case.fluid.current_at(z)
+        return line_of(self.case).stream.current(np.ravel(z))[:, 0].reshape(np.shape(z))
 
     def element_loads(self, tangent, mid_velocity, mid_z):
         """Drag plus weight in the fluid on each element, complex ``E_x + i E_z`` in N.
@@ -174,7 +194,7 @@ class LinkedElementModel:
         The drag is that of the case's law at the mid-point relative velocity (eq. 6).
         """
         local = (self.current_at(mid_z) - mid_velocity) * tangent.conjugate()
-        drag = self.case.cable.drag
+        drag = self.drag
         if drag is None:
             return (-1j * self.element_length * self.weight_per_length) + 0.0 * tangent
         f_t, f_n = drag.loads(self.density, self.diameter, local.real, local.imag)
@@ -187,7 +207,7 @@ class LinkedElementModel:
         force along ``W``); coefficient lift acts across it, upwards for a horizontal stream,
         and a fixed lift upwards, as in the statics (:meth:`cablebody.bodies.Body.force`).
         """
-        body = self.case.body
+        body = line_of(self.case).end_body
         if body is None:
             return 0.0 * velocity
         stream = self.current_at(z) - velocity
