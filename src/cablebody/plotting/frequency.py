@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..line import line_of
 from ._axes import multi_axes, plain_ticks
 
 if TYPE_CHECKING:
@@ -139,11 +140,16 @@ def plot_operators(
 def is_taut_vertical(result: FrequencyResult) -> bool:
     """Whether the line is taut and vertical (every tangent within
     :data:`VERTICAL_TOLERANCE` of the vertical) with an axial stiffness: the case for
-    which Breslin's closed form (``x cot x``, eq. 66) holds."""
+    which Breslin's closed form (``x cot x``, eq. 66) holds: a uniform line."""
     angle = np.asarray(result.equilibrium.angle, float)
     vertical = bool(np.all(np.abs(np.abs(angle) - np.pi / 2) < VERTICAL_TOLERANCE))
-    props = result.case.cable.properties(result.case.fluid.density, result.case.fluid.gravity)
-    return vertical and props.axial_stiffness is not None and result.case.seabed is None
+    line = line_of(result.case)
+    return (
+        vertical
+        and line.is_uniform
+        and line.sections[0].axial_stiffness is not None
+        and not line.seabed
+    )
 
 
 def _broken_at_poles(x, y, jump: float):
@@ -180,9 +186,8 @@ def plot_spring_rates(result: FrequencyResult, ax=None, *, title: str | None = N
         broken there rather than joined by a vertical line.
     """
     surge_ax, heave_ax = multi_axes(ax, 2, lambda figure: figure.subplots(2, 1), figsize=(7, 6))
-    case = result.case
-    props = case.cable.properties(case.fluid.density, case.fluid.gravity)
-    length = case.cable.length
+    line = line_of(result.case)
+    props, length = line.sections[0], line.length  # the closed form's: a uniform line
     omega = np.asarray(result.omega, float)
     impedance = result.impedance
     static = -result.cable.static_impedance
