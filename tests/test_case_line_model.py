@@ -314,3 +314,15 @@ def test_tow_heading_not_an_angle_is_one_line(tmp_path):
     assert result.exit_code == 2
     assert "tow.heading" in result.stderr and "angle" in result.stderr
     assert len(result.stderr.splitlines()) == 1
+
+
+def test_cases_stay_equal_after_their_derived_values_are_built():
+    """Memoised records and tables live outside the models: two equal cases stay equal
+    (and comparable: no arrays in a model's ``__dict__``) once each has been used."""
+    a, b = cb.load_case("mooring_depth_current"), cb.load_case("mooring_depth_current")
+    for case in (a, b):
+        line_of(case)
+        case.fluid.current_at(-3.0)
+        case.cable.properties(1025.0, 9.81)
+    assert a == b
+    assert a != a.replace({"cable.length": "545 m"})

@@ -16,6 +16,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
+from ._memo import IdentityMemo
 from .bodies import Body
 from .loads import AnyDragLaw
 from .units import Area, Force, Mass, Volume, bounded
@@ -41,10 +42,8 @@ __all__ = [
 ]
 
 
-#: Memo of :meth:`Cable.properties`: (id, density, gravity) -> (cable, properties), oldest
-#: first, at most ``_PROPERTIES_KEPT`` entries.
-_PROPERTIES: dict = {}
-_PROPERTIES_KEPT = 64
+#: Memo of :meth:`CableSection.properties`, by the section and the fluid.
+_PROPERTIES = IdentityMemo()
 
 
 class CableSection(BaseModel):
@@ -139,18 +138,7 @@ class CableSection(BaseModel):
         building them). The memo is outside the model, so equality and ``model_dump`` are
         untouched; it holds the cable itself, so an ``id`` is never reused while kept.
         """
-        key = (id(self), density, gravity)
-        known = _PROPERTIES.get(key)
-        if known is not None and known[0] is self:
-            return known[1]
-        properties = self._compute_properties(density, gravity)
-        _PROPERTIES[key] = (self, properties)
-        if len(_PROPERTIES) > _PROPERTIES_KEPT:
-            try:  # the oldest goes (another thread may have taken it first)
-                _PROPERTIES.pop(next(iter(_PROPERTIES)), None)
-            except (RuntimeError, StopIteration):
-                pass
-        return properties
+        return _PROPERTIES(self, CableSection._compute_properties, density, gravity)
 
     def _compute_properties(self, density: float, gravity: float) -> CableProperties:
         if self.mass_per_length is not None:

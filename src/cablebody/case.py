@@ -23,7 +23,6 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    PrivateAttr,
     ValidationError,
     model_validator,
 )
@@ -202,8 +201,6 @@ class Case(BaseModel):
     buoy: Buoy | None = None
     frequency: FrequencySettings | None = None
     stability: StabilitySettings = StabilitySettings()
-    #: The SI record of the line (:func:`cablebody.line.line_of`), built on first use.
-    _line: Any = PrivateAttr(default=None)
 
     @model_validator(mode="after")
     def _one_configuration(self):

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from functools import cached_property
 
 import numpy as np
 from pydantic import (
@@ -15,6 +14,7 @@ from pydantic import (
     model_validator,
 )
 
+from ._memo import IdentityMemo
 from .units import Angle, KinematicViscosity, bounded, to_si
 
 # Plausible magnitudes, SI, generous by orders of magnitude: no fluid is denser than 1e5
@@ -74,6 +74,10 @@ class UniformCurrent(BaseModel):
         return self.speed * cos, self.speed * sin
 
 
+#: The sorted tables of current profiles (:attr:`CurrentProfile._table`).
+_TABLES = IdentityMemo()
+
+
 class CurrentProfile(BaseModel):
     """A horizontal stream varying with height: a table of ``(z, speed)`` pairs.
 
@@ -85,7 +89,7 @@ class CurrentProfile(BaseModel):
     reaches there).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True, ignored_types=(cached_property,))
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
     z: tuple[_Level, ...] | None = None
     depth: tuple[_Level, ...] | None = None
@@ -127,15 +131,23 @@ class CurrentProfile(BaseModel):
             )
         return self
 
-    @cached_property
+    @property
     def _table(self) -> tuple[np.ndarray, np.ndarray]:
+        """Levels (sorted) and speeds, kept outside the model (an array in its ``__dict__``
+        would break the model's equality)."""
+        return _TABLES(self, CurrentProfile._sorted_table)
+
+    def _sorted_table(self) -> tuple[np.ndarray, np.ndarray]:
         z = np.asarray(self.z if self.z is not None else [-d for d in self.depth], float)
         order = np.argsort(z)
         return z[order], np.asarray(self.speed, float)[order]
 
-    @cached_property
+    @property
     def _headings(self) -> np.ndarray:
         """Headings at the sorted levels (rad), unwrapped (each step the shorter way round)."""
+        return _TABLES(self, CurrentProfile._sorted_headings)
+
+    def _sorted_headings(self) -> np.ndarray:
         if self.heading is None:
             return np.zeros(len(self.speed))
         z = np.asarray(self.z if self.z is not None else [-d for d in self.depth], float)

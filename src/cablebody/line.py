@@ -22,6 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ._memo import IdentityMemo
 from .bodies import Body
 from .case import Case, Configuration, xyz
 from .environment import CurrentProfile, direction
@@ -270,14 +271,13 @@ class Line:
         return values[self.section_index(s)]
 
 
+#: Records already built (a case is frozen: its record cannot change).
+_LINES = IdentityMemo()
+
+
 def line_of(case: Case) -> Line:
-    """The SI record of ``case``'s line (built on first call, then kept with the case: a
-    case is frozen, so its record cannot change)."""
-    line = case.__pydantic_private__.get("_line") if case.__pydantic_private__ else None
-    if line is None:
-        line = _build(case)
-        case._line = line
-    return line
+    """The SI record of ``case``'s line (built on first call, then kept with the case)."""
+    return _LINES(case, _build)
 
 
 def _build(case: Case) -> Line:
