@@ -33,6 +33,7 @@ from .cable import AnyCable
 from .environment import Fluid
 from .errors import InputError
 from .loads import DRAG_LAWS
+from .motion import Motion
 from .settings.frequency import FrequencySettings
 from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
@@ -196,6 +197,7 @@ class Case(BaseModel):
     tether: Tether | None = None
     ends: Ends | None = None
     seabed: Seabed | None = None
+    motion: Motion | None = None
     statics: StaticsSettings = StaticsSettings()
     simulation: SimulationSettings | None = None
     buoy: Buoy | None = None
