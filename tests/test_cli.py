@@ -35,6 +35,8 @@ SUMMARY_KEYS = {
     "layback",
     "depth",
 }
+#: What ``--json`` adds to ``summary()`` for lines in 3D (issue 10, item 5).
+LINE_KEYS = {"layback_y", "joints"}
 
 runner = CliRunner()
 
@@ -89,8 +91,11 @@ def test_json_has_exactly_the_summary_keys_in_si(path, keys):
     result = run("statics", path, "--json")
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert set(data) == keys
-    assert data == cb.statics(cb.load_case(path)).summary()
+    assert set(data) == keys | LINE_KEYS
+    # The keys of before issue 10, unchanged; a uniform line in the x-z plane (both ends
+    # at y = 0 in the case file) has no joints and no lateral layback.
+    assert {key: data[key] for key in keys} == cb.statics(cb.load_case(path)).summary()
+    assert data["layback_y"] == 0.0 and data["joints"] == []
 
 
 def test_plot_writes_a_png(tmp_path):
@@ -267,7 +272,7 @@ SCRIPT = Path(sysconfig.get_path("scripts")) / "cablebody"
 def test_console_script_json_and_exit_codes(tmp_path):
     good = subprocess.run([SCRIPT, "statics", HA, "--json"], capture_output=True, text=True)
     assert good.returncode == 0, good.stderr
-    assert set(json.loads(good.stdout)) == SUMMARY_KEYS
+    assert set(json.loads(good.stdout)) == SUMMARY_KEYS | LINE_KEYS
     path = edited(tmp_path, "dimension", 'length = "300 m"', 'length = "300 kg"')
     bad = subprocess.run([SCRIPT, "statics", path], capture_output=True, text=True)
     assert bad.returncode == 2

@@ -303,7 +303,8 @@ def test_every_command_takes_an_example_by_name(tmp_path):
     """The review's defect 10: a name from ``demo --list`` was "cannot read the case file"."""
     result = run("statics", "hopland_HA_0.566", "--json")
     assert result.exit_code == 0, result.output
-    assert json.loads(result.stdout) == cb.statics(cb.load_case(HA)).summary()
+    summary = cb.statics(cb.load_case(HA)).summary()
+    assert {key: json.loads(result.stdout)[key] for key in summary} == summary
     assert run("stability", "delaurier_kite", "--json").exit_code == 0
     assert run("frequency", "breslin_nylon_vertical.toml", "--json").exit_code == 0
 

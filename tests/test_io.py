@@ -88,7 +88,7 @@ def test_dataset_arc_length_coordinate(result):
     ds = statics_dataset(result)
     np.testing.assert_array_equal(ds["s"].values, result.arc_length)
     assert ds["s"].attrs["units"] == "m"
-    assert ds.sizes == {"s": 11}
+    assert ds.sizes == {"s": 11, "joint": 0}  # a uniform line: no joints
 
 
 def test_dataset_global_attributes_say_what_it_is(result):

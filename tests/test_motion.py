@@ -107,3 +107,34 @@ def test_a_case_carries_its_motion(tmp_path):
     path.write_text(TETHER + 'heave = { amplitude = "0.5 m", period = "8 s" }\n')
     case = cb.load_case(path)
     assert case.motion.heave.amplitude == 0.5 and case.motion.ramp_duration == 8.0
+
+
+def test_the_lumped_engine_follows_the_case_motion(tmp_path):
+    """A taut two-point line whose fairlead heaves by the case's [motion]: the top node of
+    the time-domain run is where the motion puts it (the prescribed end, to round-off)."""
+    from cablebody.transient.lumped import simulate
+
+    text = """
+[fluid]
+density = "1025 kg/m^3"
+
+[cable]
+length = "100 m"
+diameter = "0.05 m"
+mass_per_length = "10 kg/m"
+axial_stiffness = "50 MN"
+
+[ends]
+anchor = ["0 m", "-100 m"]
+fairlead = ["20 m", "0 m"]
+
+[motion]
+heave = { amplitude = "0.2 m", period = "8 s" }
+"""
+    path = tmp_path / "heave.toml"
+    path.write_text(text)
+    case = cb.load_case(path)
+    result = simulate(case, 12.0, elements=10)
+    expected = case.motion.displacement(result.time)[2]
+    top_z = result.to_dataset()["z"].isel(node=-1).values
+    np.testing.assert_allclose(top_z - 0.0, expected, atol=1e-9)

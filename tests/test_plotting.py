@@ -89,6 +89,8 @@ def labelled_lines(ax) -> list:
 # ----------------------------------------------------------------------------- contract
 PLOTS = [
     ("ha", "shape", 1),
+    ("ha", "plan", 1),
+    ("ha", "3d", 1),
     ("ha", "tension", 2),
     ("ha", "overview", 3),
     ("buoy", "force_operators", 2),

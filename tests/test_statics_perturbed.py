@@ -20,7 +20,9 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import cablebody as cb
-from cablebody.environment import CurrentProfile
+from cablebody.case import xyz
+from cablebody.environment import CurrentProfile, UniformCurrent
+from test_line_statics_3d import assert_balanced
 
 from conftest import EXAMPLES, load_scale, net_force_on_cable
 
@@ -38,19 +40,24 @@ def perturbed(case: cb.Case, ends: tuple[float, ...], speed: float) -> dict:
     """The dotted-path changes that move the case's ends, tow speed and current."""
     changes: dict = {}
     if case.ends is not None:
-        (ax, az), (fx, fz) = case.ends.anchor, case.ends.fairlead
-        a = [_moved(ax, ends[0]), _moved(az, ends[1])]
-        f = [_moved(fx, ends[2]), _moved(fz, ends[3])]
-        changes.update({"ends.anchor": a, "ends.fairlead": f})
+        anchor, fairlead = case.ends.anchor, case.ends.fairlead
+        n = len(anchor)  # [x, z] or [x, y, z]: x and z move, y stays
+        a, f = list(anchor), list(fairlead)
+        a[0], a[-1] = _moved(anchor[0], ends[0]), _moved(anchor[-1], ends[1])
+        f[0], f[-1] = _moved(fairlead[0], ends[2]), _moved(fairlead[-1], ends[3])
+        changes.update({"ends.anchor": a[:n], "ends.fairlead": f[:n]})
     if case.tow is not None:
         if isinstance(case.tow.speed, float):
             changes["tow.speed"] = _moved(case.tow.speed, speed)
         else:  # a manoeuvre: the statics is at its initial speed
             changes["tow.speed.initial"] = _moved(case.tow.initial_speed, speed)
     current = case.fluid.current
+    has_drag = all(section.drag is not None for section in case.cable.sections)
     if isinstance(current, CurrentProfile):
         changes["fluid.current.speed"] = [v * (1 + speed) for v in current.speed]
-    elif current != 0 or case.cable.drag is not None:  # a still-water line needs no drag law
+    elif isinstance(current, UniformCurrent):
+        changes["fluid.current.speed"] = _moved(current.speed, speed)
+    elif current != 0 or has_drag:  # a still-water line needs no drag law
         changes["fluid.current"] = _moved(current, speed)
     return changes
 
@@ -64,10 +71,14 @@ def _solve_and_check(case: cb.Case) -> None:
     if case.ends is not None:
         # The ends where the moved case puts them (1e-8 of the length: the solver's 1e-9
         # acceptance on each coordinate, with margin for the dense output's interpolation).
-        assert (result.x[0], result.z[0]) == pytest.approx(case.ends.anchor, abs=1e-8 * length)
-        assert (result.x[-1], result.z[-1]) == pytest.approx(case.ends.fairlead, abs=1e-8 * length)
-    # Balanced to 1e-8 of the load scale, as the other property tests ask.
-    assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)
+        ends = result.shape([0.0, length])[:3].T
+        np.testing.assert_allclose(ends[0], xyz(case.ends.anchor), rtol=0, atol=1e-8 * length)
+        np.testing.assert_allclose(ends[1], xyz(case.ends.fairlead), rtol=0, atol=1e-8 * length)
+    if result.line.is_uniform and result.planar:
+        # Balanced to 1e-8 of the load scale, as the other property tests ask.
+        assert np.max(np.abs(net_force_on_cable(result))) < 1e-8 * load_scale(result)
+    else:  # piece by piece, attachments and ends (tests/test_line_statics_3d.py)
+        assert_balanced(result, rtol=1e-8)
 
 
 @pytest.mark.parametrize("path", EXAMPLE_FILES, ids=[p.stem for p in EXAMPLE_FILES])

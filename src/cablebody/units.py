@@ -87,7 +87,8 @@ def to_si(value: Any, dimension: str) -> float:
         If the value is not a finite number or has the wrong dimension.
     """
     unit, example = DIMENSIONS[dimension]
-    expected = f"a {dimension.replace('_', ' ')} such as {example}"
+    name = dimension.replace("_", " ")
+    expected = f"{'an' if name[0] in 'aeiou' else 'a'} {name} such as {example}"
     if isinstance(value, bool):
         raise UnitError(f"expected {expected}, got {value!r}")
     if isinstance(value, (int, float)):

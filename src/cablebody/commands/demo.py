@@ -33,6 +33,7 @@ from ..errors import CablebodyError
 from ..io.embedded import embedded_case, embedded_case_names
 from .common import EXIT_ANALYSIS_FAILED, EXIT_BAD_INPUT, fail, writing
 from .frequency_demo import frequency_section
+from .line_demo import line_section
 from .stability_demo import stability_section
 from .transient_demo import transient_section
 
@@ -189,6 +190,7 @@ def statics_section(directory: Path, names: Sequence[str]) -> SectionResult:
 #: The demo's sections, in report order. Add an analysis by appending its function.
 SECTIONS: list[Section] = [
     statics_section,
+    line_section,
     stability_section,
     frequency_section,
     transient_section,

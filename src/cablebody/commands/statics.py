@@ -26,7 +26,7 @@ from .common import (
 if TYPE_CHECKING:
     from ..statics.result import StaticsResult
 
-__all__ = ["command", "format_summary"]
+__all__ = ["command", "format_joints", "format_summary"]
 
 
 def format_summary(result: StaticsResult, source: str | Path) -> str:
@@ -61,16 +61,66 @@ def format_summary(result: StaticsResult, source: str | Path) -> str:
         end(f"top ({top_name})", result.top_tension, result.top_angle),
         end(f"bottom ({bottom_name})", result.bottom_tension, result.bottom_angle),
         length("layback", result.layback, "(x top - x bottom)"),
-        length("depth", result.depth, "(z top - z bottom)"),
     ]
+    if not result.planar:
+        lines.append(length("layback y", result.layback_y, "(y top - y bottom)"))
+    lines.append(length("depth", result.depth, "(z top - z bottom)"))
     if result.case.seabed is not None:
         lines.append(length("length on seabed", result.length_on_seabed))
+    if result.touchdown is not None:
+        point = ", ".join(significant(value) for value in result.touchdown)
+        lines.append(f"  {'touchdown (x, y, z)':<{width}}{point} m")
+    if result.joints:
+        lines.extend(format_joints(result.joints))
     return "\n".join(lines)
 
 
+#: The columns of the joints table: heading, width.
+_JOINT_COLUMNS = (
+    ("s (m)", 12),
+    ("x (m)", 12),
+    ("y (m)", 12),
+    ("z (m)", 12),
+    ("T below (N)", 14),
+    ("T above (N)", 14),
+)
+
+
+def format_joints(joints) -> list[str]:
+    """The joints and attachments as a table, bottom to top: name, kind, arc length,
+    position and the effective tensions just below and above, six significant digits.
+
+    Parameters
+    ----------
+    joints : sequence of Joint
+        ``result.joints``.
+
+    Returns
+    -------
+    list of str
+        A heading line, a line of column names, and one line per joint.
+    """
+    name_width = max(len("name"), *(len(joint.name) for joint in joints)) + 2
+    kind_width = max(len("kind"), *(len(joint.kind) for joint in joints)) + 2
+
+    def row(name: str, kind: str, cells) -> str:
+        numbers = "".join(
+            f"{cell:>{width}}" for cell, (_, width) in zip(cells, _JOINT_COLUMNS, strict=True)
+        )
+        return f"    {name:<{name_width}}{kind:<{kind_width}}{numbers}".rstrip()
+
+    lines = ["  joints and attachments, bottom to top:"]
+    lines.append(row("name", "kind", [heading for heading, _ in _JOINT_COLUMNS]))
+    for joint in joints:
+        values = (joint.s, *joint.position, joint.tension_below, joint.tension_above)
+        lines.append(row(joint.name, joint.kind, [significant(v) for v in values]))
+    return lines
+
+
 def draw(result: StaticsResult, plot, title: str) -> list[Path]:
-    """The one statics figure: the shape coloured by tension, tension and angle along it."""
-    figure = new_figure((12, 5))
+    """The one statics figure: the elevation (and the plan view of a line in 3D) coloured by
+    tension, tension and angle along it."""
+    figure = new_figure((12, 5) if result.planar else (12, 8))
     result.plot(ax=figure, kind="overview", title=title)
     path = plot.file("statics")
     figure.savefig(path, dpi=120)
@@ -84,7 +134,8 @@ def command(
         typer.Option(
             "--json",
             metavar=FLAG,
-            help="Print the end values as JSON (SI: N, rad, m) instead of the summary.",
+            help="Print the end values, the lateral layback and the joints and attachments "
+            "as JSON (SI: N, rad, m) instead of the summary.",
         ),
     ] = False,
     plot: Annotated[
@@ -92,22 +143,27 @@ def command(
         typer.Option(
             "--plot",
             metavar="FILE|DIR",
-            help="Draw the shape coloured by tension, and tension and angle along the "
-            f"cable (one figure, CASE_statics.png in a folder). {PLOT_HELP}.",
+            help="Draw the shape coloured by tension (with its plan view when the line "
+            "leaves the x-z plane), and tension and angle along the cable (one figure, "
+            f"CASE_statics.png in a folder). {PLOT_HELP}.",
         ),
     ] = None,
     out: NetcdfOption = None,
 ) -> None:
     """Equilibrium shape and tension of the cable in CASE.
 
-    Prints the configuration, the tensions and angles at both ends, the layback, the depth
-    (and the length on the seabed when the case has [seabed]) and how it was solved. Top is
-    the towing point, fairlead or tethered body; bottom the free end, towed body or anchor;
-    angles are those of the tangent from the horizontal, pointing from bottom to top.
+    Prints the configuration, the tensions and angles at both ends, the layback (and the
+    lateral layback of a line that leaves the x-z plane), the depth, the length on the
+    seabed and the touchdown point when the case has [seabed], a table of the section
+    joints and attachments (arc length, position, tension below and above) and how it was
+    solved. Top is the towing point, fairlead or tethered body; bottom the free end, towed
+    body or anchor; angles are those of the tangent from the horizontal, pointing from
+    bottom to top.
     """
     target = check_plot_target(plot, case_file, figures=1)
     check_output_file(out)
     case = load_case_or_fail(case_file)
+    from ..io.statics import statics_summary
     from ..statics import statics
 
     with one_line_errors(case_file, "statics"):
@@ -117,6 +173,7 @@ def command(
             case_file,
             text=lambda: format_summary(result, case_file),
             json_output=json_output,
+            summary=statics_summary(result) if json_output else None,
             plot=target,
             draw=lambda where: draw(result, where, title=case_name(case_file)),
             out=out,

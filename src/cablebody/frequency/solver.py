@@ -7,7 +7,8 @@ import numpy as np
 
 from ..case import Case, CaseError, Configuration
 from ..errors import LinearisationError, NotApplicableError
-from ..linear import LinearCable
+from ..line import line_of
+from ..linear import LinearCable, check_linearisable
 from ..statics import statics
 from ..statics.result import StaticsResult
 from ..verbs import apply_overrides, check_equilibrium
@@ -31,7 +32,9 @@ def frequency(
     ----------
     case : Case
         An anchored line (``[ends]``: the fairlead is the top, held by the buoy) or a
-        tethered body; the bottom end is held fixed.
+        tethered body; the bottom end is held fixed. The line may be composite, with
+        clump weights, floats and mid-line bodies (point masses with their drag and
+        lift) along it; its equilibrium must be planar and clear of the seabed.
     equilibrium : StaticsResult, optional
         The statics of ``case``, if already solved.
     omega : array_like, optional, rad/s
@@ -50,7 +53,8 @@ def frequency(
     CaseError
         No frequencies, or a bad setting.
     NotApplicableError
-        A towed case, or a buoy on a configuration other than ``[ends]``.
+        A towed case, a buoy on a configuration other than ``[ends]``, a non-planar
+        case, a mid-line body with rigid-body data, or an attachment on the top end.
     StaticsError, LinearisationError
         When the equilibrium or the linearised cable has no answer.
     """
@@ -74,6 +78,10 @@ def frequency(
             "frequency: the force operators need an anchored bottom end ([ends] or [tether]);"
             " a towed case has none"
         )
+    try:
+        check_linearisable(line_of(case))
+    except NotApplicableError as error:
+        raise NotApplicableError(f"frequency: {error}") from None
     equilibrium = check_equilibrium(case, equilibrium) or statics(case)
     drag = "jacobian" if settings.drag == "equivalent" else settings.drag
     cable = LinearCable.from_statics(

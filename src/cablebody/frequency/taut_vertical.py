@@ -34,6 +34,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import NotApplicableError
+
 __all__ = ["TautVerticalCable"]
 
 
@@ -66,19 +68,34 @@ class TautVerticalCable:
 
     @classmethod
     def from_case(cls, case, strain: bool = True) -> TautVerticalCable:
-        """From a case whose line is vertical; the tension is the fairlead's (statics)."""
+        """From a case whose line is vertical; the tension is the fairlead's (statics).
+
+        Raises
+        ------
+        NotApplicableError
+            For a line of several sections or with attachments (the closed form is for
+            one uniform line).
+        ValueError
+            If the line has no axial stiffness.
+        """
+        from ..line import line_of
         from ..statics import statics
 
-        props = case.cable.properties(case.fluid.density, case.fluid.gravity)
-        if props.axial_stiffness is None:
+        line = line_of(case)
+        if not line.is_uniform:
+            raise NotApplicableError(
+                "the taut vertical closed form is for one uniform section without attachments"
+            )
+        section = line.sections[0]
+        if section.axial_stiffness is None:
             raise ValueError("the taut vertical cable needs an axial stiffness EA")
         result = statics(case)
         return cls(
-            length=case.cable.length,
-            axial_stiffness=props.axial_stiffness,
+            length=section.length,
+            axial_stiffness=section.axial_stiffness,
             tension=result.top_tension,
-            mass=props.mass_per_length,
-            normal_mass=props.mass_per_length + props.added_mass_per_length,
+            mass=section.mass_per_length,
+            normal_mass=section.mass_per_length + section.added_mass_per_length,
             strain=strain,
         )
 

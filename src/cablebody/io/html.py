@@ -3,8 +3,9 @@
 Every result's ``_repr_html_`` (and the :class:`~cablebody.case.Case`'s) calls
 :func:`to_html`, so a notebook cell that ends with ``cb.statics(case)`` shows a table of
 the result's ``summary()`` under a title naming the result, the case and its
-configuration. The table is built from the JSON-able ``summary()`` dict alone (the same
-numbers as ``cablebody <analysis> --json``, SI), so it never disagrees with the CLI.
+configuration (and, for a statics result, its lateral layback and a table of its section
+joints and attachments). The table is built from the JSON-able dict that
+``cablebody <analysis> --json`` prints (SI), so it never disagrees with the CLI.
 
 Nested dicts become nested tables, lists of records (the roots of a family, the
 frequencies of a response) one table with a column per key, cut to :data:`MAX_ROWS` rows.
@@ -142,6 +143,17 @@ def _case_summary(case: Any) -> dict[str, Any]:
     }
 
 
+def _summary(obj: Any) -> dict[str, Any]:
+    """What ``cablebody <analysis> --json`` prints of a result: its ``summary()``; for a
+    line's statics (a result with ``joints``), also its lateral layback and the table of
+    its joints and attachments (:func:`cablebody.io.statics.statics_summary`)."""
+    if hasattr(obj, "joints"):
+        from .statics import statics_summary
+
+        return statics_summary(obj)
+    return obj.summary() if hasattr(obj, "summary") else {}
+
+
 def to_html(obj: Any, *, title: str | None = None) -> str:
     """The rich (Jupyter) representation of a case or a result.
 
@@ -165,7 +177,7 @@ def to_html(obj: Any, *, title: str | None = None) -> str:
         summary = _case_summary(obj)
         label = case_label(obj)
     else:
-        summary = obj.summary() if hasattr(obj, "summary") else {}
+        summary = _summary(obj)
         case = getattr(obj, "case", None)
         if case is not None:
             label = case_label(case)

@@ -39,11 +39,36 @@ FAMILIES = ("longitudinal", "lateral")
 
 _ALONG_THE_CABLE = {
     "s": Variable("m", "unstretched arc length from the bottom end"),
-    "x": Variable("m", "horizontal position (along the stream)"),
+    "x": Variable("m", "horizontal position x (along the stream of a planar case)"),
+    "y": Variable("m", "horizontal position y (x, y, z right-handed, z up)"),
     "z": Variable("m", "height (positive up)"),
     "tension": Variable("N", "effective tension"),
     "wall_tension": Variable("N", "wall (true) tension"),
     "angle": Variable("rad", "tangent angle from +x, pointing from the bottom end to the top"),
+    **{
+        f"tangent_{axis}": Variable(
+            "1", f"{axis} component of the unit tangent, pointing from the bottom end to the top"
+        )
+        for axis in "xyz"
+    },
+    "section": Variable("1", "section number from the bottom end (the upper one at a joint)"),
+    "layback_y": Variable("m", "lateral distance from the bottom end to the top end"),
+    **{
+        f"touchdown_{axis}": Variable(
+            "m", f"{axis} of the point where the line leaves the seabed (NaN: none rests on it)"
+        )
+        for axis in "xyz"
+    },
+}
+
+_JOINTS = {
+    "joint": Variable("1", "joint or attachment number from the bottom end"),
+    "joint_s": Variable("m", "arc length of the joint or attachment from the bottom end"),
+    "joint_kind": Variable("", "joint (between sections), or the attachment's kind"),
+    "joint_name": Variable("", "name of the joint or attachment"),
+    **{f"joint_{axis}": Variable("m", f"{axis} of the joint or attachment") for axis in "xyz"},
+    "tension_below": Variable("N", "effective tension just below the joint or attachment"),
+    "tension_above": Variable("N", "effective tension just above the joint or attachment"),
 }
 
 _SEGMENTS = {
@@ -123,7 +148,7 @@ def _stability() -> dict[str, Variable]:
 #: Datasets of statics, segments, transient, frequency response, stability roots, root
 #: loci, critical points, stability maps and sweeps.
 VARIABLES = MappingProxyType(
-    {**_ALONG_THE_CABLE, **_SEGMENTS, **_TRANSIENT, **_FREQUENCY, **_stability()}
+    {**_ALONG_THE_CABLE, **_JOINTS, **_SEGMENTS, **_TRANSIENT, **_FREQUENCY, **_stability()}
 )
 
 
@@ -140,6 +165,15 @@ SUMMARY_UNITS = MappingProxyType(
         "layback": "m",
         "depth": "m",
         "length_on_seabed": "m",
+        "layback_y": "m",
+        # statics: each of its joints
+        "s": "m",
+        "x": "m",
+        "y": "m",
+        "z": "m",
+        "tension": "N",
+        "tension_below": "N",
+        "tension_above": "N",
         # stability
         "real": "1/s",
         "imag": "1/s",

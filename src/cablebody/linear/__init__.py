@@ -40,19 +40,28 @@ Usage
   that go with them) gives a characteristic function without inverting anything:
   ``det(body_matrix(lam) @ resp.displacement - resp.force) = 0``.
 * Force per unit end *velocity* is ``impedance / lambda``.
+* A composite line (sections with their own mass, added mass, weight, diameter, drag law
+  and ``EA``; clump weights, floats and mid-line bodies as point masses with their drag
+  and lift) is carried across each joint and attachment by its jump matrix
+  (:mod:`.junctions`: displacement continuous, the force jumping by the attachment's
+  linearised load), in every transfer. The equilibrium must be planar and suspended
+  (``check_linearisable``; a line on the seabed raises ``LinearisationNotApplicable``).
 """
 
 from .coefficients import (
     CableConstants,
     Equilibrium,
     Stations,
+    check_linearisable,
     in_plane_matrices,
     lateral_matrices,
+    segment_edges,
     segment_stations,
     stations_at,
 )
 from .drag import DRAG_LINEARISATIONS, DragDerivatives, drag_derivatives, equivalent_derivatives
 from .errors import LinearInputError, LinearisationError, LinearisationNotApplicable
+from .junctions import Junction, jump, jump_polynomial
 from .model import LinearCable
 from .transfer import (
     TRANSFERS,
@@ -72,6 +81,7 @@ __all__ = [
     "DragDerivatives",
     "EndResponse",
     "Equilibrium",
+    "Junction",
     "LinearCable",
     "LinearInputError",
     "LinearisationError",
@@ -82,11 +92,15 @@ __all__ = [
     "Stations",
     "Transfer",
     "TransferOptions",
+    "check_linearisable",
     "coefficient_kinks",
     "drag_derivatives",
     "equivalent_derivatives",
     "in_plane_matrices",
+    "jump",
+    "jump_polynomial",
     "lateral_matrices",
+    "segment_edges",
     "segment_stations",
     "stations_at",
 ]

@@ -17,27 +17,46 @@ dependence ``exp(lambda t)`` the equations are ``dy/ds = A(s, lambda) y`` with
 
 This module evaluates ``A0, A1, A2`` from a :class:`Stations` table: the equilibrium
 (tension, angle, curvature, tension gradient, stream, shear, loads, drag derivatives) at
-``n`` stations along the cable. The stations are either points of the dense equilibrium
-(:func:`stations_at`, for the integrated ODE) or the segments of DeLaurier's TN 68 model
-(:func:`segment_stations`, constant coefficients per segment).
+``n`` stations along the cable, and the constants of the section each lies in
+(:meth:`Equilibrium.constants_at`: the coefficients are piecewise constant in the
+section's mass, added mass, weight, diameter, drag law and ``EA``). The stations are either
+points of the dense equilibrium (:func:`stations_at`, for the integrated ODE) or the
+segments of DeLaurier's TN 68 model (:func:`segment_stations`, constant coefficients per
+segment). Where the coefficients jump (section joints, attachments: the junctions of
+:mod:`cablebody.linear.junctions`) the transfers carry the state across by a matrix.
+
+Everything is read from the case's line record (:func:`cablebody.line.line_of`), never
+from the case's own sections, drag laws or stream.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+import itertools
+import math
+from dataclasses import dataclass, fields, replace
+from functools import cached_property
 
 import numpy as np
 
+from ..errors import NotApplicableError
+from ..line import Line, LineSection, Stream
 from ..statics.result import StaticsResult
-from .drag import DragDerivatives, drag_derivatives
-from .errors import LinearisationError, LinearisationNotApplicable
+from .drag import DragDerivatives, drag_derivatives, equivalent_derivatives
+from .errors import LinearInputError, LinearisationError, LinearisationNotApplicable
+from .junctions import SAME_POINT, Junction, junctions_of
+
+#: Gauss-Legendre nodes and weights of the segments' means (those of
+#: :meth:`StaticsResult.segments`).
+_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(12)
 
 __all__ = [
     "CableConstants",
     "Equilibrium",
     "Stations",
+    "check_linearisable",
     "in_plane_matrices",
     "lateral_matrices",
+    "segment_edges",
     "segment_stations",
     "stations_at",
 ]
@@ -45,11 +64,16 @@ __all__ = [
 
 @dataclass(frozen=True)
 class CableConstants:
-    """What the linear equations need of the cable and the fluid (SI).
+    """What the linear equations need of a section of the line and of the fluid (SI).
+
+    One section's constants are floats (:attr:`Equilibrium.sections`); at stations along
+    a composite line (:meth:`Equilibrium.constants_at`) each field but ``density`` is an
+    array, shape (n,), of the values of the section each station lies in.
 
     Attributes
     ----------
     length : m
+        The section's unstretched length.
     mass : kg/m
         Physical mass per unit length (tangential inertia).
     normal_mass : kg/m
@@ -72,6 +96,25 @@ class CableConstants:
     density: float
     diameter: float
 
+    @classmethod
+    def of(cls, section: LineSection, density: float) -> CableConstants:
+        """The constants of one section of the line record, in a fluid of ``density``."""
+        return cls(
+            length=section.length,
+            mass=section.mass_per_length,
+            normal_mass=section.mass_per_length + section.added_mass_per_length,
+            added_mass=section.added_mass_per_length,
+            weight=section.weight_in_fluid,
+            compliance=section.compliance,
+            density=density,
+            diameter=section.diameter,
+        )
+
+    @property
+    def area(self):
+        """Displacement area ``pi d^2 / 4``, m^2."""
+        return math.pi * self.diameter**2 / 4
+
 
 @dataclass(frozen=True)
 class Stations:
@@ -83,6 +126,8 @@ class Stations:
         Where the station is (a segment's midpoint).
     length : ndarray, shape (n,), m
         A segment's length (0 for point stations).
+    section : ndarray, shape (n,), int
+        The section of the line each station lies in (0 at the bottom).
     tension, angle, curvature, tension_gradient : ndarray, shape (n,)
         ``T0`` (N), ``phi0`` (rad), ``dphi0/ds`` (1/m), ``dT0/ds`` (N/m).
     stream, shear : ndarray, shape (n,)
@@ -94,6 +139,7 @@ class Stations:
 
     arc_length: np.ndarray
     length: np.ndarray
+    section: np.ndarray
     tension: np.ndarray
     angle: np.ndarray
     curvature: np.ndarray
@@ -118,103 +164,246 @@ class Stations:
 
 @dataclass(frozen=True)
 class Equilibrium:
-    """The statics result seen by the linear analysis: profile, stream and loads.
+    """The statics result seen by the linear analysis: the line record, profile, stream
+    and loads.
 
-    Build with :meth:`from_statics`. ``wall_tension`` selects Breslin's Table 1 form: the
-    wall tension ``T_e - rho g A (z_s - z)`` takes the place of the effective tension as
-    the string tension (his computations, which drop the static-pressure curvature terms
-    that his Table 2 restores); the default, the effective tension, is Table 2's physics
-    and is consistent with the statics.
+    Build with :meth:`from_statics`. Everything physical is read from the line record
+    (:func:`cablebody.line.line_of`): the sections' properties and drag laws, the
+    attachments, the relative stream. ``wall_tension`` selects Breslin's Table 1 form:
+    the wall tension ``T_e - rho g A (z_s - z)`` takes the place of the effective tension
+    as the string tension (his computations, which drop the static-pressure curvature
+    terms that his Table 2 restores); the default, the effective tension, is Table 2's
+    physics and is consistent with the statics.
+
+    Attributes
+    ----------
+    result : StaticsResult
+    sections : tuple of CableConstants
+        One per section of the line, bottom to top.
+    wall_tension : bool
     """
 
     result: StaticsResult
-    constants: CableConstants
-    frame_speed: float
+    sections: tuple[CableConstants, ...]
     wall_tension: bool = False
-
-    def string_tension(self, tension, z) -> np.ndarray:
-        """The tension the linear equations use at height ``z``: effective or wall, N."""
-        tension = np.asarray(tension, float)
-        if not self.wall_tension:
-            return tension
-        fluid = self.result.case.fluid
-        area = self.result.case.cable.area
-        return tension - fluid.density * fluid.gravity * area * (fluid.free_surface - np.asarray(z))
 
     @classmethod
     def from_statics(cls, result: StaticsResult, wall_tension: bool = False) -> Equilibrium:
+        """The equilibrium of ``result`` for the linear analysis.
+
+        Raises
+        ------
+        NotApplicableError
+            For a line the linearised cable does not model, known from the case
+            (:func:`check_linearisable`).
+        LinearisationNotApplicable
+            If part of the line rests on the seabed.
+        """
+        line = result.line
+        check_linearisable(line)
         if result.length_on_seabed > 0:
             raise LinearisationNotApplicable(
                 f"{result.length_on_seabed:.6g} m of the line rests on the seabed: the "
                 "linear cable model covers fully suspended lines only"
             )
-        case = result.case
-        fluid = case.fluid
-        props = case.cable.properties(fluid.density, fluid.gravity)
-        tow = case.tow
-        frame = float(getattr(tow, "initial_speed", tow.speed)) if tow is not None else 0.0
-        constants = CableConstants(
-            length=case.cable.length,
-            mass=props.mass_per_length,
-            normal_mass=props.mass_per_length + props.added_mass_per_length,
-            added_mass=props.added_mass_per_length,
-            weight=props.weight_in_fluid,
-            compliance=props.compliance,
-            density=fluid.density,
-            diameter=case.cable.diameter,
-        )
-        return cls(result, constants, frame, bool(wall_tension))
+        sections = tuple(CableConstants.of(section, line.density) for section in line.sections)
+        return cls(result, sections, bool(wall_tension))
 
-    def stream(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Relative stream ``W(z)`` (m/s) and its shear ``dW/dz`` (1/s)."""
-        fluid = self.result.case.fluid
+    @property
+    def line(self) -> Line:
+        """The line record of the case (:class:`cablebody.line.Line`)."""
+        return self.result.line
+
+    @property
+    def length(self) -> float:
+        """Unstretched length of the line, m."""
+        return self.line.length
+
+    @property
+    def constants(self) -> CableConstants:
+        """The constants of a uniform line's one section.
+
+        Raises
+        ------
+        LinearInputError
+            For a line of several sections: use :attr:`sections` or :meth:`constants_at`.
+        """
+        if len(self.sections) != 1:
+            raise LinearInputError(
+                f"the line has {len(self.sections)} sections, each with its constants: "
+                "use Equilibrium.sections or constants_at(section)"
+            )
+        return self.sections[0]
+
+    def constants_at(self, section) -> CableConstants:
+        """The constants at stations lying in sections ``section`` (int array, shape (n,)):
+        arrays of each section's values (the one section's floats for a uniform line)."""
+        if len(self.sections) == 1:
+            return self.sections[0]
+        index = np.asarray(section, int)
+        values = {name: column[index] for name, column in self._columns.items()}
+        return CableConstants(**values, density=self.sections[0].density)
+
+    @cached_property
+    def _columns(self) -> dict[str, np.ndarray]:
+        """Each field of the sections' constants (but the fluid's density), by section."""
+        return {
+            f.name: np.array([getattr(c, f.name) for c in self.sections])
+            for f in fields(CableConstants)
+            if f.name != "density"
+        }
+
+    @cached_property
+    def junctions(self) -> tuple[Junction, ...]:
+        """The section joints and attachments inside the line, bottom to top
+        (:mod:`cablebody.linear.junctions`)."""
+        return junctions_of(self)
+
+    def string_tension(self, tension, z, section) -> np.ndarray:
+        """The tension the linear equations use at height ``z`` in ``section`` (index,
+        or array of indices): effective or wall, N."""
+        tension = np.asarray(tension, float)
+        if not self.wall_tension:
+            return tension
+        line = self.line
+        area = self.constants_at(section).area
+        return tension - line.density * line.gravity * area * (line.free_surface - np.asarray(z))
+
+    def stream(self, z) -> tuple[np.ndarray, np.ndarray]:
+        """Relative stream ``W(z)`` along +x (m/s) and its shear ``dW/dz`` (1/s)."""
         z = np.asarray(z, float)
-        speed = np.asarray(fluid.current_at(z), float) + 0.0 * z - self.frame_speed
-        if fluid.has_uniform_current:
-            return speed, np.zeros_like(z)
-        return speed, np.asarray(fluid.current.shear_at(z), float) + 0.0 * z
+        stream = self.line.stream
+        return np.asarray(stream.along_x(z), float) + 0.0 * z, _shear(stream, z)
 
-    def loads(self, z, angle) -> tuple[np.ndarray, np.ndarray]:
-        """Equilibrium fluid load ``(f_t, f_n)`` per stretched length, N/m."""
-        law = self.result.case.cable.drag
-        w, _ = self.stream(z)
-        if law is None:
-            return np.zeros_like(w), np.zeros_like(w)
-        c = self.constants
-        f_t, f_n = law.loads(c.density, c.diameter, w * np.cos(angle), -w * np.sin(angle))
-        return np.asarray(f_t, float) + 0.0 * w, np.asarray(f_n, float) + 0.0 * w
+    def loads(self, v_t, v_n, section) -> tuple[np.ndarray, np.ndarray]:
+        """Equilibrium fluid load ``(f_t, f_n)`` per stretched length, N/m, at relative
+        velocities ``(v_t, v_n)`` (m/s, arrays), each station with its section's drag law
+        and diameter."""
 
-    def derivatives(self, z, angle, how: str) -> DragDerivatives:
-        w, _ = self.stream(z)
-        c = self.constants
-        return drag_derivatives(
-            self.result.case.cable.drag,
-            how,
-            c.density,
-            c.diameter,
-            w * np.cos(angle),
-            -w * np.sin(angle),
+        def load(k, where):
+            law, c = self.line.sections[k].drag, self.sections[k]
+            if law is None:
+                return np.zeros(np.count_nonzero(where)), np.zeros(np.count_nonzero(where))
+            f_t, f_n = law.loads(c.density, c.diameter, v_t[where], v_n[where])
+            zero = 0.0 * v_t[where]
+            return np.asarray(f_t, float) + zero, np.asarray(f_n, float) + zero
+
+        return _by_section(section, v_t.shape, load)
+
+    def drag_derivatives(self, v_t, v_n, section, how: str, amplitudes=None) -> DragDerivatives:
+        """The drag derivatives at relative velocities ``(v_t, v_n)`` (m/s, arrays), each
+        station with its section's drag law and diameter: ``how`` is ``"jacobian"`` or
+        ``"breslin"`` (:func:`~cablebody.linear.drag.drag_derivatives`), or
+        ``"equivalent"`` for the describing functions at ``amplitudes`` ``(a_t, a_n,
+        a_b)`` (:func:`~cablebody.linear.drag.equivalent_derivatives`)."""
+
+        def derivative(k, where):
+            law, c = self.line.sections[k].drag, self.sections[k]
+            if how == "equivalent":
+                parts = (np.asarray(a)[where] for a in amplitudes)
+                d = equivalent_derivatives(
+                    law, c.density, c.diameter, v_t[where], v_n[where], *parts
+                )
+            else:
+                d = drag_derivatives(law, how, c.density, c.diameter, v_t[where], v_n[where])
+            return d.velocity, d.flow, d.velocity_secant, d.flow_secant
+
+        return DragDerivatives(*_by_section(section, v_t.shape, derivative))
+
+    def below(self, s, tension, angle, section, where):
+        """``(tension, angle, section)`` at arc lengths ``s`` (effective tension, N; rad;
+        index), replaced by the values just below a junction where ``where`` (bool array)
+        is true and ``s`` lies on one (the profile gives those just above)."""
+        tension, angle, section = (np.array(a) for a in (tension, angle, section))
+        for junction in self.junctions:
+            on = where & (np.abs(s - junction.at) <= SAME_POINT * self.length)
+            tension[on], angle[on] = junction.tension_below, junction.angle_below
+            section[on] = junction.section_below
+        return tension, angle, section
+
+
+def check_linearisable(line: Line) -> None:
+    """Refuse a line the linearised cable does not model (known from the case alone).
+
+    Raises
+    ------
+    NotApplicableError
+        A non-planar problem (the linear analyses perturb a planar equilibrium), or a
+        mid-line body with rigid-body data (a mid-line body enters as a point mass with
+        its drag and lift; its rotations are not modelled).
+    """
+    if not line.planar:
+        why = (
+            "its relative stream (current or tow) is not along x"
+            if not line.stream.planar
+            else "its ends are not in one vertical x-z plane"
         )
+        raise NotApplicableError(
+            "the linear analyses need a planar equilibrium (the ends in one vertical x-z "
+            f"plane and the relative stream along x): {why}, so it is three-dimensional"
+        )
+    for point in line.attachments:
+        if point.body is not None and point.body.rigid is not None:
+            raise NotApplicableError(
+                f"attachment {point.name!r}: a mid-line body enters the linear analyses as a "
+                "point mass with its drag and lift; its rigid-body data (inertia, attachment, "
+                "axis_angle, derivatives) are not modelled: remove them"
+            )
 
 
-def stations_at(equilibrium: Equilibrium, s, how: str = "jacobian") -> Stations:
+def _by_section(section, shape, compute) -> tuple[np.ndarray, ...]:
+    """Per-station arrays, each section's stations filled by ``compute(k, where)`` (a tuple
+    of arrays for the stations ``where`` of section ``k``)."""
+    section = np.broadcast_to(np.asarray(section, int), shape)
+    out = None
+    for k in np.unique(section):
+        where = section == k
+        parts = compute(int(k), where)
+        if out is None:
+            out = [np.empty(shape + np.shape(part)[1:], float) for part in parts]
+        for array, part in zip(out, parts, strict=True):
+            array[where] = part
+    return tuple(out)
+
+
+def _shear(stream: Stream, z: np.ndarray) -> np.ndarray:
+    """``dW/dz`` of the stream's x component (1/s), piecewise constant between the levels
+    of a current table (zero outside them and for a uniform stream)."""
+    levels = np.asarray(stream.levels, float)
+    if levels.size < 2:
+        return np.zeros_like(z)
+    slopes = np.diff(stream.current(levels)[:, 0]) / np.diff(levels)
+    index = np.clip(np.searchsorted(levels, z) - 1, 0, len(slopes) - 1)
+    inside = (z > levels[0]) & (z < levels[-1])
+    return np.where(inside, slopes[index], 0.0) + 0.0 * z
+
+
+def stations_at(equilibrium: Equilibrium, s, how: str = "jacobian", below=False) -> Stations:
     """The equilibrium at points ``s`` (m from the bottom), curvature and gradient exact.
 
     ``dT0/ds`` and ``dphi0/ds`` are those of the statics equations at the point
-    (docs/theory/statics.md eq. 4.2), so the dense ODE uses the equilibrium itself.
+    (docs/theory/statics.md eq. 4.2), so the dense ODE uses the equilibrium itself. A
+    point on a junction takes the values just above it, or just below where ``below``
+    (bool, or array like ``s``) is true.
     """
     s = np.atleast_1d(np.asarray(s, float))
     _, z, tension, angle = equilibrium.result.at(s)
-    c = equilibrium.constants
+    section = equilibrium.line.section_index(s)
+    if np.any(below) and equilibrium.junctions:
+        where = np.broadcast_to(np.asarray(below, bool), s.shape)
+        tension, angle, section = equilibrium.below(s, tension, angle, section, where)
+    c = equilibrium.constants_at(section)
     stream, shear = equilibrium.stream(z)
-    f_t, f_n = equilibrium.loads(z, angle)
+    v_t, v_n = stream * np.cos(angle), -stream * np.sin(angle)
+    f_t, f_n = equilibrium.loads(v_t, v_n, section)
     stretch = 1.0 + tension * c.compliance
     with np.errstate(divide="ignore", invalid="ignore"):
         curvature = (c.weight * np.cos(angle) - stretch * f_n) / tension
     return Stations(
         arc_length=s,
         length=np.zeros_like(s),
-        tension=equilibrium.string_tension(tension, z),
+        section=section,
+        tension=equilibrium.string_tension(tension, z, section),
         angle=angle,
         curvature=curvature,
         tension_gradient=c.weight * np.sin(angle) - stretch * f_t,
@@ -222,38 +411,69 @@ def stations_at(equilibrium: Equilibrium, s, how: str = "jacobian") -> Stations:
         shear=shear,
         load_t=f_t,
         load_n=f_n,
-        drag=equilibrium.derivatives(z, angle, how),
+        drag=equilibrium.drag_derivatives(v_t, v_n, section, how),
     )
 
 
-def segment_stations(equilibrium: Equilibrium, n: int, how: str = "jacobian") -> Stations:
-    """DeLaurier's segments (TN 68): ``n`` equal segments with constant coefficients.
+def segment_edges(line: Line, n: int) -> np.ndarray:
+    """Edges of about ``n`` segments (m): ``n`` equal ones on a uniform line; on a line
+    with junctions each piece between them cut into equal segments, their number in
+    proportion to its length and at least one."""
+    if int(n) != n or n < 1:
+        raise LinearInputError(f"segments: n must be a positive integer, got {n!r}")
+    cuts = np.concatenate([[0.0], line.breaks, [line.length]])
+    if len(cuts) == 2:
+        return np.linspace(0.0, line.length, int(n) + 1)
+    pieces = [
+        np.linspace(a, b, max(1, round(n * (b - a) / line.length)) + 1)[:-1]
+        for a, b in itertools.pairwise(cuts)
+    ]
+    return np.append(np.concatenate(pieces), line.length)
 
-    Each segment has its length, mean tension, mean angle and tension gradient from
-    :meth:`StaticsResult.segments`, and its mean curvature (angle change over length).
-    The stream, shear, loads and drag derivatives are taken at the mean angle and the
-    height of the segment's midpoint.
+
+def segment_stations(equilibrium: Equilibrium, n: int, how: str = "jacobian") -> Stations:
+    """DeLaurier's segments (TN 68): about ``n`` segments with constant coefficients
+    (:func:`segment_edges`: ``n`` equal ones on a uniform line, the junctions at edges).
+
+    Each segment has its length, its arc-length mean tension and angle (12-point
+    Gauss-Legendre, as :meth:`StaticsResult.segments`), its tension gradient (change of
+    tension over its length) and its mean curvature (change of angle over its length),
+    with the values just below a junction at its top. The stream, shear, loads and drag
+    derivatives are taken at the mean angle and the height of the segment's midpoint.
     """
-    segments = equilibrium.result.segments(n)
-    edges = np.append(segments.start, segments.start[-1] + segments.length[-1])
-    end_angles = equilibrium.result.at(edges)[3]
-    middle = segments.start + 0.5 * segments.length
-    z = equilibrium.result.at(middle)[1]
-    angle = segments.mean_angle
+    result = equilibrium.result
+    edges = segment_edges(equilibrium.line, n)
+    lower, upper = edges[:-1], edges[1:]
+    half = 0.5 * (upper - lower)
+    nodes = (lower + half)[:, None] + half[:, None] * _GAUSS_NODES[None, :]
+    _, _, node_tension, node_angle = result.at(nodes.ravel())
+    weights = 0.5 * _GAUSS_WEIGHTS
+    mean_tension = (node_tension.reshape(len(lower), -1) * weights).sum(axis=1)
+    angle = (node_angle.reshape(len(lower), -1) * weights).sum(axis=1)
+    _, _, end_tension, end_angle = result.at(edges)
+    section = equilibrium.line.section_index(edges)
+    top = np.arange(len(edges)) > 0
+    top_tension, top_angle, _ = equilibrium.below(edges, end_tension, end_angle, section, top)
+    middle = lower + half
+    z = result.at(middle)[1]
+    section = equilibrium.line.section_index(middle)
+    length = upper - lower
     stream, shear = equilibrium.stream(z)
-    f_t, f_n = equilibrium.loads(z, angle)
+    v_t, v_n = stream * np.cos(angle), -stream * np.sin(angle)
+    f_t, f_n = equilibrium.loads(v_t, v_n, section)
     return Stations(
         arc_length=middle,
-        length=segments.length,
-        tension=equilibrium.string_tension(segments.mean_tension, z),
+        length=length,
+        section=section,
+        tension=equilibrium.string_tension(mean_tension, z, section),
         angle=angle,
-        curvature=np.diff(end_angles) / segments.length,
-        tension_gradient=segments.tension_gradient,
+        curvature=(top_angle[1:] - end_angle[:-1]) / length,
+        tension_gradient=(top_tension[1:] - end_tension[:-1]) / length,
         stream=stream,
         shear=shear,
         load_t=f_t,
         load_n=f_n,
-        drag=equilibrium.derivatives(z, angle, how),
+        drag=equilibrium.drag_derivatives(v_t, v_n, section, how),
     )
 
 
@@ -271,6 +491,9 @@ def in_plane_matrices(
     stations: Stations, constants: CableConstants, rotating_stream: bool = False
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``A0, A1, A2``, each shape (n, 4, 4), of the in-plane equations (physical units).
+
+    ``constants`` are one section's (floats), or the stations' own
+    (:meth:`Equilibrium.constants_at`, arrays of shape (n,)).
 
     Rows (docs/theory/linear_cable.md eqs 2.3-2.6; Breslin Table 1 with effective tension):
 
@@ -329,7 +552,8 @@ def in_plane_matrices(
 def lateral_matrices(
     stations: Stations, constants: CableConstants, rotating_stream: bool = False
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``A0, A1, A2``, each shape (n, 2, 2), of the out-of-plane equations.
+    """``A0, A1, A2``, each shape (n, 2, 2), of the out-of-plane equations (``constants``
+    as :func:`in_plane_matrices`).
 
     * ``zeta'  = (1 + eps0) sigma / T0``
     * ``sigma' = (m_n lambda^2 + (1+eps0) S_v lambda) zeta

@@ -9,7 +9,9 @@ from the Jacobian, solve the linear cable for the given end motion, take the amp
 at every segment, rebuild the derivatives, repeat until the end force settles.
 
 This works on DeLaurier's constant-coefficient segments (one set of derivatives per
-segment) at one frequency at a time (``lambda = i omega``).
+segment, each with its section's drag law) at one frequency at a time
+(``lambda = i omega``). The attachments of a composite line keep their Jacobian
+linearisation (:mod:`cablebody.linear.junctions`).
 """
 
 from __future__ import annotations
@@ -19,8 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .coefficients import Stations
-from .drag import DragDerivatives, equivalent_derivatives
+from .drag import DragDerivatives
 from .errors import LinearisationError
+from .junctions import jump
 from .model import LinearCable
 from .transfer import EndResponse, SegmentTransfer
 
@@ -47,18 +50,24 @@ class EquivalentResponse:
 
 
 def relative_velocity_amplitudes(
-    stations: Stations, states: np.ndarray, lam: complex, plane: str
+    stations: Stations, states: np.ndarray, lam: complex, plane: str, upper=None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Amplitudes of the relative-velocity perturbation at the segments' midpoints, m/s.
+
+    The state at a midpoint is the mean of the segment's two ends.
 
     Parameters
     ----------
     stations : Stations
         The ``n`` segments.
     states : ndarray, shape (n + 1, k_state)
-        The state at the segment edges (from ``EndResponse.states``).
+        The state at the segment edges (from ``EndResponse.states``: just above a
+        junction).
     lam : complex
     plane : {"in-plane", "lateral"}
+    upper : ndarray, shape (n, k_state), optional
+        The state at each segment's top edge just below it, where it differs from
+        ``states[1:]`` (at a junction: :func:`_below_junctions`).
 
     Returns
     -------
@@ -66,7 +75,7 @@ def relative_velocity_amplitudes(
         Along the tangent, the in-plane normal and out of the plane (zeros for the plane
         not solved).
     """
-    middle = 0.5 * (states[:-1] + states[1:])
+    middle = 0.5 * (states[:-1] + (states[1:] if upper is None else upper))
     sin, cos = np.sin(stations.angle), np.cos(stations.angle)
     w, wz = stations.stream, stations.shear
     zero = np.zeros(len(stations))
@@ -111,8 +120,6 @@ def equivalent_response(
         If the iteration does not settle.
     """
     equilibrium = cable.equilibrium
-    c = equilibrium.constants
-    law = equilibrium.result.case.cable.drag
     stations = cable.segments(segments)
     lam = 1j * float(omega)
     d = np.atleast_1d(np.asarray(end_displacement, complex))
@@ -133,15 +140,28 @@ def equivalent_response(
             if change < tol:
                 return EquivalentResponse(response, drag, iteration)
         force = new_force
-        found = relative_velocity_amplitudes(stations, response.states(d)[0], lam, plane)
+        states = response.states(d)[0]
+        upper = _below_junctions(cable, response.arc_length, states, lam, plane)
+        found = relative_velocity_amplitudes(stations, states, lam, plane, upper)
         # Averaging successive amplitudes damps the fixed-point iteration.
         amplitudes = (
             found
             if amplitudes is None
             else tuple(0.5 * (old + new) for old, new in zip(amplitudes, found, strict=True))
         )
-        drag = equivalent_derivatives(law, c.density, c.diameter, v_t0, v_n0, *amplitudes)
+        drag = equilibrium.drag_derivatives(v_t0, v_n0, stations.section, "equivalent", amplitudes)
     raise LinearisationError(
         f"the equivalent linearisation did not settle at omega = {omega:.6g} rad/s "
         f"within {max_iterations} iterations"
     )
+
+
+def _below_junctions(cable: LinearCable, edges, states, lam: complex, plane: str) -> np.ndarray:
+    """``states[1:]`` with the state at each junction taken just below it (the edges carry
+    the state just above), by the junction's downward jump matrix."""
+    upper = np.array(states[1:])
+    for junction in cable.equilibrium.junctions:
+        edge = int(np.argmin(np.abs(edges - junction.at)))
+        downward = jump(junction, np.array([lam]), plane, upward=False)[0]
+        upper[edge - 1] = downward @ states[edge]
+    return upper

@@ -22,6 +22,11 @@ class LinearCable:
     Build it with :meth:`from_statics`. All quantities SI; perturbations vary as
     ``exp(lambda t)`` with complex ``lambda`` (``i omega`` for a frequency response).
 
+    The line may be composite: piecewise-constant section properties, and attachments
+    (clump weights, floats, mid-line bodies as point masses with their drag and lift);
+    the state is carried across each junction by its jump matrix
+    (:mod:`cablebody.linear.junctions`). The equilibrium must be planar and suspended.
+
     Attributes
     ----------
     equilibrium : Equilibrium
@@ -58,6 +63,9 @@ class LinearCable:
         ------
         LinearInputError
             If ``drag`` is unknown.
+        NotApplicableError
+            For a non-planar equilibrium, or a mid-line body with rigid-body data
+            (:func:`~cablebody.linear.coefficients.check_linearisable`).
         LinearisationNotApplicable
             If part of the line rests on the seabed (not modelled).
         """
@@ -71,15 +79,19 @@ class LinearCable:
 
     @property
     def length(self) -> float:
-        return self.equilibrium.constants.length
+        """Unstretched length of the line, m."""
+        return self.equilibrium.length
 
     def segments(self, n: int) -> Stations:
-        """DeLaurier's ``n`` constant-coefficient segments of this cable."""
+        """DeLaurier's constant-coefficient segments of this cable: ``n`` equal ones on a
+        uniform line, about ``n`` with an edge at every junction on a composite one
+        (:func:`~cablebody.linear.coefficients.segment_edges`)."""
         return segment_stations(self.equilibrium, n, self.drag)
 
-    def stations(self, s) -> Stations:
-        """The exact coefficients at arc lengths ``s`` (m from the bottom)."""
-        return stations_at(self.equilibrium, s, self.drag)
+    def stations(self, s, below=False) -> Stations:
+        """The exact coefficients at arc lengths ``s`` (m from the bottom); on a junction
+        those just above it, or just below where ``below`` is true."""
+        return stations_at(self.equilibrium, s, self.drag, below)
 
     def transfer(self, method: str | type[Transfer] = "segments", **options) -> Transfer:
         """The transfer along this cable by ``method``, with the options of
@@ -117,11 +129,11 @@ class LinearCable:
             In the vertical plane of the stream (``x, z``), or out of it (``y``).
         method : {"segments", "magnus", "ode"} or Transfer subclass
             A name of :data:`cablebody.linear.TRANSFERS`: constant coefficients on
-            ``segments`` equal segments (exact ``expm`` each, DeLaurier TN 68; error ~
-            1/n^2), or the exact-coefficient ODE to ``rtol``, by a sixth-order Magnus
-            integrator that refines its grid per growth rate, or by ``solve_ivp``
-            (slower, the independent check). Or a :class:`~cablebody.linear.Transfer`
-            subclass, built by its ``from_cable``.
+            ``segments`` segments (exact ``expm`` each, DeLaurier TN 68; error ~
+            1/n^2; equal on a uniform line, :meth:`segments`), or the exact-coefficient
+            ODE to ``rtol``, by a sixth-order Magnus integrator that refines its grid
+            per growth rate, or by ``solve_ivp`` (slower, the independent check). Or a
+            :class:`~cablebody.linear.Transfer` subclass, built by its ``from_cable``.
         segments : int
             Segments of the ``segments`` method.
         rtol : float

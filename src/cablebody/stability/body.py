@@ -174,7 +174,7 @@ class BodyEquations:
 
 def body_end(result: StaticsResult) -> str:
     """The end of the cable that carries the body: ``"top"`` (tethered) or ``"bottom"``."""
-    configuration = result.case.configuration
+    configuration = result.line.configuration
     if configuration is Configuration.TETHERED:
         return "top"
     if configuration is Configuration.TOWED:
@@ -195,9 +195,9 @@ def linear_body(result: StaticsResult) -> BodyEquations:
         ``axis_angle``), no mass, or the derivatives need a reference area the body does
         not have.
     """
-    case = result.case
+    line = result.line
     end = body_end(result)
-    body = case.body
+    body = line.end_body
     if body is None:
         raise StabilityInputError("the stability analysis needs a [body] at the cable end")
     rigid: RigidBody | None = body.rigid
@@ -207,31 +207,30 @@ def linear_body(result: StaticsResult) -> BodyEquations:
             "stability derivatives: add inertia, attachment, axis_angle and a "
             "[body.derivatives] table to [body] (cablebody.bodies.rigid)"
         )
-    fluid = case.fluid
-    mass = body.weight_in_air(fluid.gravity) / fluid.gravity
+    density, gravity = line.density, line.gravity
+    mass = body.weight_in_air(gravity) / gravity
     if not mass > 0:
         raise StabilityInputError(
             "the stability analysis needs the body's mass (body.mass or weight)"
         )
-    s_end = case.cable.length if end == "top" else 0.0
+    s_end = line.length if end == "top" else 0.0
     _, z_end, tension, angle = result.at(s_end)[:, 0]
     tangent = np.array([math.cos(angle), 0.0, math.sin(angle)])
     cable_force = (-tension if end == "top" else tension) * tangent
-    frame_speed = case.tow.initial_speed if case.tow is not None else 0.0
-    stream = float(fluid.current_at(z_end)) - frame_speed
+    stream = float(line.stream.along_x(z_end))
     speed = abs(stream)
 
     axis = np.array([math.cos(rigid.axis_angle), 0.0, math.sin(rigid.axis_angle)])
     r_a = -rigid.attachment * axis
     r_b = rigid.buoyancy_centre * axis
-    buoyancy = np.array([0.0, 0.0, body.buoyancy_force(fluid.density, fluid.gravity)])
-    weight = np.array([0.0, 0.0, -mass * fluid.gravity])
+    buoyancy = np.array([0.0, 0.0, body.buoyancy_force(density, gravity)])
+    weight = np.array([0.0, 0.0, -mass * gravity])
     # Equilibrium (CR-2021 eq. 2.67): the fluid force and moment balance the rest.
     fluid_force = -(cable_force + buoyancy + weight)
     fluid_moment = -(np.cross(r_a, cable_force) + np.cross(r_b, buoyancy))
 
     axes = frame(rigid, stream)
-    dims = _dimensional(rigid, fluid.density, speed, body.reference_area)
+    dims = _dimensional(rigid, density, speed, body.reference_area)
     rotate = {key: axes @ value @ axes.T for key, value in dims.items()}
     dv = np.vstack([rotate["F_v"], rotate["M_v"]])
     dw = np.vstack([rotate["F_w"], rotate["M_w"]])

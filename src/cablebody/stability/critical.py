@@ -15,7 +15,8 @@ the cable length and read the critical length where it crossed zero. Here:
    family is less damped there.
 
 The parameter is any dotted case path: ``cable.length`` for the critical length,
-``tow.speed`` or ``fluid.current`` (towed or tethered) for the critical speed.
+``tow.speed`` or ``fluid.current`` (``fluid.current.speed`` for a current with a heading;
+towed or tethered) for the critical speed.
 """
 
 from __future__ import annotations
@@ -27,8 +28,10 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._frozen import freeze_arrays
-from ..case import Case
+from ..case import Case, Configuration
+from ..environment import UniformCurrent
 from ..errors import NoAnswerError, NumericalError
+from ..line import line_of
 from .errors import StabilityError, StabilityInputError
 from .families import check_family
 from .problem import StabilityProblem
@@ -97,7 +100,7 @@ class CriticalPoint:
         ``critical_value``."""
         if self.parameter == "cable.length":
             return "critical_length"
-        if self.parameter in ("tow.speed", "fluid.current"):
+        if self.parameter in ("tow.speed", "fluid.current", "fluid.current.speed"):
             return "critical_speed"
         return "critical_value"
 
@@ -284,11 +287,23 @@ def critical_length(
 
     ``bounds`` (m) and ``points`` default to the case's ``[stability]`` ``length_range``
     (0.1 to 5 times the case's length) and ``length_points``.
+
+    Raises
+    ------
+    StabilityInputError
+        For a composite line (vary one section's length with :func:`critical_value` and
+        ``"cable.sections.<i>.length"``).
     """
     settings = case.stability
+    line = line_of(case)
+    if len(line.sections) > 1:
+        raise StabilityInputError(
+            "critical length: the line has several sections; vary one with "
+            "critical_value(case, 'cable.sections.<i>.length', bounds)"
+        )
     if bounds is None:
         given = settings.length_range
-        length = case.cable.length
+        length = line.length
         bounds = given if given is not None else (0.1 * length, 5.0 * length)
     return critical_value(
         case, "cable.length", bounds, family, points or settings.length_points, region
@@ -307,12 +322,17 @@ def critical_speed(
     ``bounds`` (m/s) default to the ``[stability]`` ``speed_range`` (0.2 to 3 times the
     case's speed).
     """
-    if case.tow is not None:
-        path, speed = "tow.speed", case.tow.initial_speed
+    line = line_of(case)
+    stream = line.stream
+    current = case.fluid.current  # the case's words name the path to vary
+    if line.configuration is Configuration.TOWED:
+        path, speed = "tow.speed", float(np.hypot(*stream.frame_velocity[:2]))
+    elif isinstance(current, float):
+        path, speed = "fluid.current", float(stream.along_x(0.0))
+    elif isinstance(current, UniformCurrent):
+        path, speed = "fluid.current.speed", float(np.hypot(*stream.current(0.0)[:2]))
     else:
-        if not isinstance(case.fluid.current, float):
-            raise StabilityInputError("a critical speed needs a uniform stream (fluid.current)")
-        path, speed = "fluid.current", case.fluid.current
+        raise StabilityInputError("a critical speed needs a uniform stream (fluid.current)")
     if not speed > 0:
         raise StabilityInputError(f"{path} is {speed:g}: a critical speed needs a moving stream")
     given = case.stability.speed_range

@@ -24,6 +24,7 @@ import numpy as np
 from scipy.linalg import eig
 
 from ..linear import in_plane_matrices, lateral_matrices
+from ..linear.junctions import SAME_POINT, jump_polynomial
 from .errors import StabilityInputError
 from .problem import StabilityProblem
 
@@ -48,26 +49,32 @@ def chebyshev(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _elements(problem: StabilityProblem, family: str, points: int, elements: int | None):
-    """Per element: its arc-length nodes and ``A0, A1, A2`` at each node (scaled state)."""
+    """Per element: its arc-length nodes and ``A0, A1, A2`` at each node (scaled state).
+
+    The elements' edges include the line's junctions (where the top node of the element
+    below takes the values just below the junction).
+    """
     cable = problem.cable
-    constants = cable.equilibrium.constants
+    equilibrium = cable.equilibrium
     build = in_plane_matrices if family == "longitudinal" else lateral_matrices
     x, d = chebyshev(points)
     out = []
     if problem.settings.method == "segments" and elements is None:
         stations = cable.segments(problem.segments)
-        a0, a1, a2 = build(stations, constants)
+        a0, a1, a2 = build(stations, equilibrium.constants_at(stations.section))
         starts = stations.arc_length - 0.5 * stations.length
         for j in range(len(stations)):
             s = starts[j] + 0.5 * (x + 1.0) * stations.length[j]
             shape = (len(s), 1, 1)
             out.append((s, np.tile(a0[j], shape), np.tile(a1[j], shape), np.tile(a2[j], shape)))
     else:
-        count = elements or 1
-        edges = np.linspace(0.0, constants.length, count + 1)
-        for j in range(count):
+        edges = np.linspace(0.0, equilibrium.length, (elements or 1) + 1)
+        if equilibrium.junctions:
+            edges = np.union1d(edges, [junction.at for junction in equilibrium.junctions])
+        for j in range(len(edges) - 1):
             s = edges[j] + 0.5 * (x + 1.0) * (edges[j + 1] - edges[j])
-            out.append((s, *build(cable.stations(s), constants)))
+            stations = cable.stations(s, below=np.arange(len(s)) == len(s) - 1)
+            out.append((s, *build(stations, equilibrium.constants_at(stations.section))))
     return out, d
 
 
@@ -89,7 +96,7 @@ def matrix_polynomial(
     parts, d = _elements(problem, family, points, elements)
     ks = parts[0][1].shape[-1]  # state size: 4 in the plane, 2 out of it
     k = ks // 2
-    length = problem.case.cable.length
+    length = problem.cable.length
     scale = np.array([length, length, tension, 1.0]) if ks == 4 else np.array([length, tension])
     nodes = len(parts[0][0])
     n_cable = len(parts) * nodes * ks
@@ -118,11 +125,14 @@ def matrix_polynomial(
             p[1][rows, index(j, i)] -= a1[i] * factor[0]
             p[2][rows, index(j, i)] -= a2[i] * factor[0]
             row += ks
-    # Continuity between neighbouring elements.
-    for j in range(len(parts) - 1):
+    # Continuity between neighbouring elements, or the jump across a junction
+    # (cablebody.linear.junctions: y_above = (J0 + lambda J1 + lambda^2 J2) y_below).
+    joining = _joining(problem, family, [part[0][-1] for part in parts[:-1]], scale)
+    for j, polynomial in enumerate(joining):
         lower_end, upper_start = index(j, nodes - 1), index(j + 1, 0)
         rows = slice(row, row + ks)
-        p[0][rows, lower_end] += np.eye(ks)
+        for order in range(3):
+            p[order][rows, lower_end] += polynomial[order]
         p[0][rows, upper_start] -= np.eye(ks)
         row += ks
     fixed = index(0, 0) if at_top else index(len(parts) - 1, nodes - 1)
@@ -147,12 +157,29 @@ def matrix_polynomial(
     return p[0], p[1], p[2]
 
 
+def _joining(problem: StabilityProblem, family: str, tops, scale) -> list[np.ndarray]:
+    """``J0, J1, J2`` (scaled) joining each element to the next, whose edges are ``tops``:
+    the identity where the line is continuous, a junction's jump where there is one."""
+    equilibrium = problem.cable.equilibrium
+    plane = "in-plane" if family == "longitudinal" else "lateral"
+    factor = scale[None, None, :] / scale[None, :, None]
+    continuous = np.zeros((3, len(scale), len(scale)))
+    continuous[0] = np.eye(len(scale))
+    tolerance = SAME_POINT * equilibrium.length
+    out = []
+    for top in tops:
+        on = [j for j in equilibrium.junctions if abs(j.at - top) <= tolerance]
+        out.append(jump_polynomial(on[0], plane) * factor if on else continuous)
+    return out
+
+
 def _end(problem: StabilityProblem) -> tuple[float, float]:
-    result = problem.equilibrium
-    s_end = problem.case.cable.length if problem.body.end == "top" else 0.0
-    _, z, tension, angle = result.at(s_end)[:, 0]
+    line = problem.cable.equilibrium.line
+    at_top = problem.body.end == "top"
+    s_end, section = (line.length, len(line.sections) - 1) if at_top else (0.0, 0)
+    _, z, tension, angle = problem.equilibrium.at(s_end)[:, 0]
     # The tension the linear equations use at the end (as linear/'s end response does).
-    tension = problem.cable.equilibrium.string_tension(tension, z)
+    tension = problem.cable.equilibrium.string_tension(tension, z, section)
     return float(tension), float(angle)
 
 

@@ -66,8 +66,9 @@ class LightCableFamily:
         body: FamilyEquations,
         tension: float,
         length: float,
+        stretched: float,
         tangent_xz: np.ndarray,
-        axial_stiffness: float | None,
+        axial_spring: float | None,
         end: str,
     ) -> LightCableFamily:
         """The model of one family.
@@ -78,10 +79,13 @@ class LightCableFamily:
             Cable tension at the body, N.
         length : float
             Unstretched cable length ``L``, m.
+        stretched : float
+            Stretched length ``l`` at that tension, m (``L (1 + T/EA)`` for one section).
         tangent_xz : ndarray, shape (2,)
             Cable tangent (x, z) at the body.
-        axial_stiffness : float or None
-            ``EA`` (None: inextensible).
+        axial_spring : float or None
+            ``dT/dl``, N/m: ``EA / L`` for one section, the series spring of several
+            (None: inextensible).
         end : {"top", "bottom"}
         """
         g = body.attachment
@@ -89,19 +93,18 @@ class LightCableFamily:
         # Across the cable the restoring force is T over the line's *stretched* length
         # l = L (1 + T/EA), the distance between its ends; along it a weightless elastic
         # line is a spring EA / L (T = EA (l - L) / L, so dT/dl = EA / L).
-        stretched = length if axial_stiffness is None else length * (1 + tension / axial_stiffness)
         if k == 2:
             t = np.asarray(tangent_xz, float)
             across = np.eye(2) - np.outer(t, t)
             stiffness = (tension / stretched) * across
-            if axial_stiffness is not None:
-                stiffness = stiffness + (axial_stiffness / length) * np.outer(t, t)
+            if axial_spring is not None:
+                stiffness = stiffness + axial_spring * np.outer(t, t)
         else:
             t = np.zeros(1)
             stiffness = np.array([[tension / stretched]])
         p0, p1, p2 = body.coefficients
         p0 = p0 + g.T @ stiffness @ g
-        if k == 2 and axial_stiffness is None:
+        if k == 2 and axial_spring is None:
             basis = null_space((t @ g)[None, :])  # rigid along the cable: t . d_a = 0
         else:
             basis = np.eye(3)

@@ -9,15 +9,24 @@ family, DeLaurier's (:mod:`.characteristic`) or the light-cable model's
 
 from __future__ import annotations
 
+import functools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cached_property
 
 import numpy as np
 
 from ..case import Case
 from ..errors import InputError
-from ..linear import LinearCable, LinearisationError, SegmentTransfer, Stations, Transfer
+from ..line import line_of
+from ..linear import (
+    LinearCable,
+    LinearisationError,
+    SegmentTransfer,
+    Stations,
+    Transfer,
+    check_linearisable,
+)
 from ..settings.stability import StabilitySettings
 from ..statics import statics as solve_statics
 from ..statics.result import StaticsResult
@@ -56,23 +65,15 @@ def refined(stations: Stations, pieces: int) -> Stations:
         return np.repeat(np.asarray(values), pieces, axis=0)
 
     drag = stations.drag
+    own = ("arc_length", "length", "drag")
+    repeated = {
+        f.name: repeat(getattr(stations, f.name)) for f in fields(stations) if f.name not in own
+    }
     return Stations(
         arc_length=arc,
         length=repeat(stations.length) / pieces,
-        tension=repeat(stations.tension),
-        angle=repeat(stations.angle),
-        curvature=repeat(stations.curvature),
-        tension_gradient=repeat(stations.tension_gradient),
-        stream=repeat(stations.stream),
-        shear=repeat(stations.shear),
-        load_t=repeat(stations.load_t),
-        load_n=repeat(stations.load_n),
-        drag=type(drag)(
-            repeat(drag.velocity),
-            repeat(drag.flow),
-            repeat(drag.velocity_secant),
-            repeat(drag.flow_secant),
-        ),
+        drag=type(drag)(*(repeat(getattr(drag, f.name)) for f in fields(drag))),
+        **repeated,
     )
 
 
@@ -112,8 +113,14 @@ class StabilityProblem:
         StaticsError
             When the case has no equilibrium.
         StabilityInputError
-            When the case lacks what the stability analysis needs.
+            When the case lacks what the stability analysis needs, or its line is one
+            the linearised cable does not model (non-planar, a mid-line body with
+            rigid-body data: :func:`cablebody.linear.check_linearisable`).
         """
+        try:
+            check_linearisable(line_of(case))
+        except InputError as error:
+            raise StabilityInputError(f"stability: {error}") from None
         if equilibrium is None:
             equilibrium = solve_statics(case)
         if case.stability.root_finder not in ROOT_FINDERS:
@@ -181,21 +188,48 @@ class StabilityProblem:
         )
 
     def light_cable(self, family: str) -> LightCableFamily:
-        """The light-cable model of one family."""
+        """The light-cable model of one family.
+
+        The line's sections are weightless and in series: the stretched length is the
+        sum of theirs at the body's tension, the axial spring the series spring of the
+        extensible ones (rigid if none is). Attachments are not in this model (it sets
+        the default region's scale regardless; :meth:`model` refuses it as the model).
+        """
         check_family(family)
-        props = self.case.cable.properties(self.case.fluid.density, self.case.fluid.gravity)
+        tension = self.body.tension
+        sections = line_of(self.case).sections
+        stretched, springs = 0.0, []
+        for section in sections:
+            if section.axial_stiffness is None:
+                stretched += section.length
+            else:
+                stretched += section.length * (1 + tension / section.axial_stiffness)
+                springs.append(section.axial_stiffness / section.length)
         return LightCableFamily.build(
             self.body.family(family),
-            self.body.tension,
-            self.case.cable.length,
+            tension,
+            sum(section.length for section in sections),
+            stretched,
             self.body.tangent[[0, 2]],
-            props.axial_stiffness,
+            functools.reduce(lambda a, b: a * b / (a + b), springs) if springs else None,
             self.body.end,
         )
 
     def model(self, family: str) -> CharacteristicModel:
-        """The family's characteristic function in the case's ``model``."""
+        """The family's characteristic function in the case's ``model``.
+
+        Raises
+        ------
+        StabilityInputError
+            For the light-cable model of a line with attachments (it has no place for
+            them).
+        """
         if self.settings.model == "light-cable":
+            if line_of(self.case).attachments:
+                raise StabilityInputError(
+                    "stability.model: the light-cable model has no place for the line's "
+                    "attachments; use model = 'cable'"
+                )
             return self.light_cable(family)
         return self.characteristic(family)
 

@@ -39,7 +39,11 @@ def stability(
     ----------
     case : Case
         With a ``[body]`` carrying rigid-body data (inertia, attachment, derivatives);
-        ``[stability]`` settings optional.
+        ``[stability]`` settings optional. The line may be composite, with clump weights,
+        floats and mid-line bodies along it: a two-body tow is the towfish as ``[body]``
+        and the depressor as a ``kind = "body"`` attachment, taken as a point mass with
+        its drag and lift (its rotations are not modelled). The equilibrium must be
+        planar.
     region : Region, optional
         Where to look, 1/s (default: the settings' region or one from the system's time
         scales, ``StabilityProblem.default_region``).
@@ -62,7 +66,9 @@ def stability(
     StaticsError
         When the case has no equilibrium.
     StabilityInputError
-        When the case lacks the body's rigid-body data, or asks for something unknown.
+        When the case lacks the body's rigid-body data, asks for something unknown, is
+        not planar, has a mid-line body with rigid-body data, or asks for the
+        light-cable model of a line with attachments.
     """
     case = apply_overrides(case, "stability", overrides)
     check_equilibrium(case, equilibrium)

@@ -13,8 +13,10 @@ import math
 
 import numpy as np
 
+from .._memo import IdentityMemo
 from ..case import Case, Configuration
 from ..errors import NotApplicableError, NumericalError
+from ..line import Line, line_of
 from ..verbs import apply_overrides, callable_package
 from .catenary import solve_catenary
 from .checks import (
@@ -28,7 +30,7 @@ from .checks import (
     check_equilibrium,
 )
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
-from .profile import PiecewiseProfile
+from .profile import PiecewiseProfile, plane_angle
 from .result import Segments, StaticsResult
 
 # The shooting solvers (scipy's integrators and root finders, a few tenths of a second to
@@ -52,7 +54,8 @@ __all__ = [
 
 
 def statics(case: Case, **overrides) -> StaticsResult:
-    """Equilibrium of the case's cable (towed, tethered or two-point).
+    """Equilibrium of the case's line (towed, tethered or two-point), in the vertical plane
+    or in three dimensions.
 
     The statics is the equilibrium the other analyses take as ``equilibrium=``; it takes
     none itself (the verbs' contract: :mod:`cablebody.verbs`).
@@ -76,80 +79,105 @@ def statics(case: Case, **overrides) -> StaticsResult:
         An override that is not a ``[statics]`` setting.
     """
     case = apply_overrides(case, "statics", overrides)
+    line = line_of(case)
     configuration = case.configuration
     if configuration is Configuration.TOWED:
         from .shooting import solve_towed
 
-        return _result(case, solve_towed(case, _tow_speed(case)), "shooting")
+        return _result(case, solve_towed(line, case.statics.rtol))
     if configuration is Configuration.TETHERED:
         from .shooting import solve_tethered
 
-        return _result(case, solve_tethered(case), "shooting")
-    return _two_point(case)
+        return _result(case, solve_tethered(line, case.statics.rtol))
+    return _two_point(case, line)
 
 
-def _tow_speed(case: Case) -> float:
-    # A tow speed may be a manoeuvre (transient): the statics is at its initial speed.
-    return case.tow.initial_speed
-
-
-def _two_point(case: Case) -> StaticsResult:
-    fluid = case.fluid
-    props = case.cable.properties(fluid.density, fluid.gravity)
-    anchor, fairlead = case.ends.anchor, case.ends.fairlead
-    span = abs(fairlead[0] - anchor[0])
-    height = fairlead[1] - anchor[1]
+def _two_point(case: Case, line: Line) -> StaticsResult:
+    (x_anchor, y_anchor, z_anchor), (x_top, y_top, z_top) = line.bottom.tolist(), line.top.tolist()
+    dx, dy = x_top - x_anchor, y_top - y_anchor
+    span = math.hypot(dx, dy)
+    height = z_top - z_anchor
     chord = math.hypot(span, height)
-    if props.axial_stiffness is None and chord > case.cable.length:
+    if all(s.axial_stiffness is None for s in line.sections) and chord > line.length:
         raise NoEquilibriumError(
-            f"the inextensible line ({case.cable.length:.12g} m) is shorter than the "
-            f"distance between its ends ({chord:.12g} m) by {chord - case.cable.length:.3g} m"
+            f"the inextensible line ({line.length:.12g} m) is shorter than the "
+            f"distance between its ends ({chord:.12g} m) by {chord - line.length:.3g} m"
         )
-    if case.seabed is not None and height <= 0:
+    if line.seabed and height <= 0:
         raise NoEquilibriumError(
             "with a [seabed] at the anchor's depth the fairlead must be above the anchor"
         )
+    method = case.statics.method
+    still = _AT_REST(line.stream, _at_rest)
+    if method == "catenary" and not line.is_uniform:
+        raise NotApplicableError(
+            "statics.method = 'catenary' solves a uniform line (one section, no "
+            "attachments); use 'auto' or 'shooting'"
+        )
+    # The closed form costs microseconds at any tolerance, and the shooting starts from it:
+    # solve it to round-off whatever [statics] rtol asks of the integration.
+    rtol = min(case.statics.rtol, 1e-12)
+    if not line.is_uniform:
+        from .composite import anchor_force
+        from .shooting import weight_scale
+        from .two_point import solve_two_point
+
+        # The piecewise catenary in still water: the first guess of the shooting.
+        guess = anchor_force(line, span, height, weight_scale(line))
+        return _result(case, solve_two_point(line, case.statics.rtol, first_guess=guess))
+    section = line.sections[0]
     catenary = solve_catenary(
         span,
         height,
-        case.cable.length,
-        props.weight_in_fluid,
-        compliance=props.compliance,
-        seabed=case.seabed is not None,
-        friction=case.seabed.friction if case.seabed is not None else 0.0,
-        # The closed form costs microseconds at any tolerance, and the shooting starts
-        # from it: solve it to round-off whatever [statics] rtol asks of the integration.
-        rtol=min(case.statics.rtol, 1e-12),
+        line.length,
+        section.weight_in_fluid,
+        compliance=section.compliance,
+        seabed=line.seabed,
+        friction=section.friction if line.seabed else 0.0,
+        rtol=rtol,
     )
-    method = case.statics.method
-    if method == "catenary" or (method == "auto" and fluid.is_quiescent):
-        if method == "catenary" and not fluid.is_quiescent:
+    if method == "catenary" or (method == "auto" and still):
+        if method == "catenary" and not still:
             raise NotApplicableError(
                 "statics.method = 'catenary' ignores the current; use 'auto' or 'shooting'"
             )
-        return _catenary_result(case, catenary, mirror=fairlead[0] < anchor[0])
-    from .shooting import solve_two_point
+        if line.planar or span == 0.0:
+            heading = (-1.0 if dx < 0 else 1.0, 0.0)
+        else:
+            heading = (dx / span, dy / span)
+        return _catenary_result(case, line, catenary, heading)
+    from .two_point import solve_two_point
 
-    return _result(case, solve_two_point(case, first_guess=catenary), "shooting")
+    guess = (
+        catenary.horizontal_tension,
+        catenary.vertical_tension - catenary.weight * catenary.length_on_seabed,
+    )
+    return _result(case, solve_two_point(line, case.statics.rtol, first_guess=guess))
 
 
-def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
+#: Whether a line's stream is at rest, kept per stream (the record computes it each time).
+_AT_REST = IdentityMemo()
+
+
+def _at_rest(stream) -> bool:
+    return stream.at_rest
+
+
+def _catenary_result(case: Case, line: Line, catenary, heading) -> StaticsResult:
     """The closed-form answer, checked on its extremes, with its samples left to be
-    computed when first read (the dense profile costs several times the solve)."""
-    x_anchor, z_anchor = case.ends.anchor
+    computed when first read (the dense profile costs several times the solve). The line
+    lies in the vertical plane through its ends, along ``heading`` ``(c, s)``."""
+    x_anchor, y_anchor, z_anchor = line.bottom.tolist()
     points = [(s, z + z_anchor, t) for s, z, t in catenary.extreme_points()]
     if not math.isfinite(math.fsum(value for point in points for value in point)):
         raise NumericalError("the catenary came out non-finite (a solver defect: please report)")
     check_equilibrium(case, Extremes.of_points(points))
-    bottom, top = catenary.anchor_angle, catenary.fairlead_angle
-    x_top = x_anchor + catenary.span
-    if mirror:  # solved with the fairlead to the right of the anchor, reported as given
-        bottom = math.atan2(math.sin(bottom), -math.cos(bottom))
-        top = math.atan2(math.sin(top), -math.cos(top))
-        x_top = x_anchor - catenary.span
+    c = heading[0]
+    bottom = plane_angle(catenary.anchor_angle, c)
+    top = plane_angle(catenary.fairlead_angle, c)
     ends = np.array(
         [
-            [x_anchor, x_top],
+            [x_anchor, x_anchor + c * catenary.span],
             [z_anchor, z_anchor + catenary.height],
             [catenary.anchor_tension, catenary.fairlead_tension],
             [bottom, top],
@@ -157,7 +185,9 @@ def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
     )
     ends.flags.writeable = False  # the result's own array: no copy needed to freeze it
     profile = PiecewiseProfile(
-        [(0.0, case.cable.length, catenary.profile)], offset=(x_anchor, z_anchor), mirror=mirror
+        [(0.0, line.length, catenary.profile)],
+        origin=(x_anchor, y_anchor, z_anchor),
+        heading=heading,
     )
     return StaticsResult(
         case=case,
@@ -170,24 +200,25 @@ def _catenary_result(case: Case, catenary, mirror: bool) -> StaticsResult:
     )
 
 
-def _result(case: Case, shot, solver: str) -> StaticsResult:
+def _result(case: Case, shot) -> StaticsResult:
     """The integrated answer (a shooting ``Shot``), checked on its samples."""
-    s = np.linspace(0.0, case.cable.length, case.statics.points)
+    line = line_of(case)
+    s = np.linspace(0.0, line.length, case.statics.points)
     samples = shot.profile(s)
     if not np.all(np.isfinite(samples[:3])):
         raise NumericalError("the solution has non-finite values (a solver defect: please report)")
     _, z, tension, _ = samples
-    check_equilibrium(case, Extremes.of_samples(s, z, tension))
+    check_equilibrium(case, Extremes.of_samples(s, z, tension, line.per_length("compliance", s)))
     if np.min(tension) < 0:
+        where = float(s[np.argmin(tension)])
         raise SlackCableError(
-            f"the tension is negative at s = {s[np.argmin(tension)]:.6g} m: the cable "
-            "would be in compression",
-            arc_length=float(s[np.argmin(tension)]),
+            f"the tension is negative at s = {where:.6g} m: the cable would be in compression",
+            arc_length=where,
         )
     return StaticsResult(
         case=case,
         length_on_seabed=shot.length_on_seabed,
-        solver=solver,
+        solver="shooting",
         iterations=shot.iterations,
         residual=shot.residual,
         profile=shot.profile,

@@ -29,6 +29,7 @@ import numpy as np
 
 from ..case import Case, Configuration
 from ..environment import CurrentProfile
+from ..line import Line, line_of
 
 __all__ = [
     "LARGE_STRAIN",
@@ -86,6 +87,9 @@ class Extremes:
         Highest height, m.
     largest_tension, largest_tension_at : float
         Largest effective tension (N) and its arc length (m).
+    strained_tension, strained_at : float or None
+        The tension (N) and arc length (m) where the strain ``T/EA`` is largest, when the
+        line's sections differ in ``EA`` (None: where the tension is largest).
     """
 
     lowest: float
@@ -93,13 +97,27 @@ class Extremes:
     highest: float
     largest_tension: float
     largest_tension_at: float
+    strained_tension: float | None = None
+    strained_at: float | None = None
 
     @classmethod
-    def of_samples(cls, s: np.ndarray, z: np.ndarray, tension: np.ndarray) -> Extremes:
-        """From samples along the line (arrays of shape (n,): m, m, N)."""
+    def of_samples(
+        cls, s: np.ndarray, z: np.ndarray, tension: np.ndarray, compliance=None
+    ) -> Extremes:
+        """From samples along the line (arrays of shape (n,): m, m, N, and optionally each
+        sample's ``1/EA``, 1/N)."""
         low, most = int(np.argmin(z)), int(np.argmax(tension))
+        strained = {}
+        if compliance is not None and np.ptp(compliance) > 0:
+            index = int(np.argmax(tension * compliance))
+            strained = dict(strained_tension=float(tension[index]), strained_at=float(s[index]))
         return cls(
-            float(z[low]), float(s[low]), float(np.max(z)), float(tension[most]), float(s[most])
+            float(z[low]),
+            float(s[low]),
+            float(np.max(z)),
+            float(tension[most]),
+            float(s[most]),
+            **strained,
         )
 
     @classmethod
@@ -120,10 +138,11 @@ def check_equilibrium(case: Case, extremes: Extremes) -> None:
     extremes : Extremes
         Where the line is lowest, highest and most tense.
     """
-    _warn_if_above_the_surface(case, extremes)
-    _warn_if_below_the_seabed(case, extremes)
-    _warn_if_strain_is_large(case, extremes)
-    _warn_if_beyond_the_current_table(case, extremes)
+    line = line_of(case)
+    _warn_if_above_the_surface(line, extremes)
+    _warn_if_below_the_seabed(line, extremes)
+    _warn_if_strain_is_large(line, extremes)
+    _warn_if_beyond_the_current_table(case.fluid.current, line, extremes)
 
 
 def _warn(message: str, category: type[Warning]) -> None:
@@ -134,30 +153,29 @@ def _warn(message: str, category: type[Warning]) -> None:
     warnings.warn(message, category, stacklevel=level)
 
 
-def _warn_if_above_the_surface(case: Case, extremes: Extremes) -> None:
-    fluid = case.fluid
+def _warn_if_above_the_surface(line: Line, extremes: Extremes) -> None:
     highest = extremes.highest
-    margin = _TOLERANCE * case.cable.length
-    if fluid.density > LIQUID_DENSITY and highest > fluid.free_surface + margin:
+    margin = _TOLERANCE * line.length
+    if line.density > LIQUID_DENSITY and highest > line.free_surface + margin:
         _warn(
             f"part of the cable lies above the free surface (up to z = {highest:.6g} m, "
-            f"surface at {fluid.free_surface:.6g} m): it is modelled as submerged, with "
+            f"surface at {line.free_surface:.6g} m): it is modelled as submerged, with "
             "its weight in the liquid and the liquid's drag",
             AboveSurfaceWarning,
         )
 
 
-def _warn_if_below_the_seabed(case: Case, extremes: Extremes) -> None:
-    configuration = case.configuration
+def _warn_if_below_the_seabed(line: Line, extremes: Extremes) -> None:
+    configuration = line.configuration
     if configuration is Configuration.TETHERED:
-        _warn_if_below_the_tether_anchor(case, extremes)
+        _warn_if_below_the_tether_anchor(line, extremes)
         return
     if configuration is not Configuration.TWO_POINT:
         return
-    (_, z_anchor), (_, z_fairlead) = case.ends.anchor, case.ends.fairlead
+    z_anchor, z_fairlead = float(line.bottom[2]), float(line.top[2])
     lowest, at = extremes.lowest, extremes.lowest_at
-    margin = _TOLERANCE * case.cable.length
-    if case.seabed is not None:  # the seabed is at the anchor's depth
+    margin = _TOLERANCE * line.length
+    if line.seabed:  # the seabed is at the anchor's depth
         depth_below = z_anchor - lowest
         if depth_below > margin:
             _warn(
@@ -179,10 +197,10 @@ def _warn_if_below_the_seabed(case: Case, extremes: Extremes) -> None:
         )
 
 
-def _warn_if_below_the_tether_anchor(case: Case, extremes: Extremes) -> None:
-    z_anchor = case.tether.anchor[1]
+def _warn_if_below_the_tether_anchor(line: Line, extremes: Extremes) -> None:
+    z_anchor = float(line.bottom[2])
     depth_below = z_anchor - extremes.lowest
-    if depth_below > _TOLERANCE * case.cable.length:
+    if depth_below > _TOLERANCE * line.length:
         _warn(
             f"the tether hangs {depth_below:.3g} m below its anchor (z = {z_anchor:.6g} m), "
             f"lowest at z = {extremes.lowest:.6g} m, s = {extremes.lowest_at:.6g} m from "
@@ -193,11 +211,14 @@ def _warn_if_below_the_tether_anchor(case: Case, extremes: Extremes) -> None:
         )
 
 
-def _warn_if_strain_is_large(case: Case, extremes: Extremes) -> None:
-    stiffness = case.cable.axial_stiffness
+def _warn_if_strain_is_large(line: Line, extremes: Extremes) -> None:
+    tension, at = extremes.largest_tension, extremes.largest_tension_at
+    if extremes.strained_at is not None:
+        tension, at = extremes.strained_tension, extremes.strained_at
+    section = line.sections[0] if len(line.sections) == 1 else line.section_at(at)
+    stiffness = section.axial_stiffness
     if stiffness is None:
         return
-    tension, at = extremes.largest_tension, extremes.largest_tension_at
     strain = tension / stiffness
     if strain > LARGE_STRAIN:
         _warn(
@@ -209,12 +230,11 @@ def _warn_if_strain_is_large(case: Case, extremes: Extremes) -> None:
         )
 
 
-def _warn_if_beyond_the_current_table(case: Case, extremes: Extremes) -> None:
-    current = case.fluid.current
+def _warn_if_beyond_the_current_table(current, line: Line, extremes: Extremes) -> None:
     if not isinstance(current, CurrentProfile):
         return
     levels = current.levels
-    margin = _TOLERANCE * case.cable.length
+    margin = _TOLERANCE * line.length
     by_depth = current.depth is not None
     ends = (
         (extremes.lowest, levels[0], "below", "last depth" if by_depth else "lowest level"),

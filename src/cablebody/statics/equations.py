@@ -1,6 +1,7 @@
-"""The cable equilibrium equations in the vertical plane, integrated in arc length.
+r"""The cable equilibrium equations of one uniform section, integrated in arc length.
 
-State ``y = (x, z, T, phi)`` along the unstretched arc length ``s`` (docs/theory/statics.md,
+**In the vertical plane** (a planar line, :attr:`cablebody.line.Line.planar`): state
+``y = (x, z, T, phi)`` along the unstretched arc length ``s`` (docs/theory/statics.md,
 section 3): with the effective tension ``T`` and the weight in the fluid ``w'``,
 
     dT/ds      = w' sin(phi) - (1 + T/EA) f_t
@@ -9,10 +10,39 @@ section 3): with the effective tension ``T`` and the weight in the fluid ``w'``,
     dz/ds      = (1 + T/EA) sin(phi)
 
 (Breslin 1974 eqs A8-A9 and A3-A5 at rest, rewritten with the effective tension as at the
-end of his Appendix A; Vaz & Patel 1995 eqs 7a-7b with no motion).
-The loads ``(f_t, f_n)`` come from the case's drag law for the relative stream ``W(z)``
-resolved on the tangent and normal: ``v_t = W cos(phi)``, ``v_n = -W sin(phi)``. The drag acts
-on the stretched length, the weight on the unstretched length.
+end of his Appendix A; Vaz & Patel 1995 eqs 7a-7b with no motion). The loads ``(f_t, f_n)``
+come from the section's drag law for the relative stream ``W(z)`` along x resolved on the
+tangent and normal: ``v_t = W cos(phi)``, ``v_n = -W sin(phi)``. The drag acts on the
+stretched length, the weight on the unstretched length.
+
+**In three dimensions**: state ``y = (x, y, z, T, t_x, t_y, t_z)``, the position ``r``, the
+effective tension and the unit tangent ``t`` (bottom to top). The force that the line above
+``s`` exerts on the line below is ``F = T t``, and (DeLaurier TN 68 section 1.1, eqs
+1.5-1.8 in vector form)
+
+.. math::
+
+    \frac{d\mathbf r}{ds} = (1 + T C)\,\mathbf t, \qquad
+    \frac{d\mathbf F}{ds} = w'\,\mathbf e_z - (1 + T C)\,\mathbf f(\mathbf t, \mathbf U(z)),
+
+with ``C = 1/EA`` and the fluid load per stretched length ``f = f_t t + f_n n`` for the
+relative stream ``U(z)`` (a 3-vector): ``v_t = U.t``, the normal part
+``v_n n = U - v_t t`` with ``v_n = |U - v_t t| >= 0`` (``f_n = 0`` when ``v_n = 0``: the
+load of an isotropic cylinder lies along the normal flow), ``(f_t, f_n)`` from the drag
+law. Since ``F' = T' t + T t'`` with ``t' . t = 0``,
+
+.. math::
+
+    \frac{dT}{ds} = \mathbf t \cdot \mathbf F', \qquad
+    T\,\frac{d\mathbf t}{ds} = \mathbf F' - (\mathbf t \cdot \mathbf F')\,\mathbf t .
+
+``T`` and ``t`` are integrated rather than ``F``, so that a slack point is where ``T``
+changes sign, as in the plane (``|F|`` would touch zero without crossing it). With
+``t = (cos phi, 0, sin phi)`` and ``n = (-sin phi, 0, cos phi)``, ``t' = phi' n`` and the
+two projections are the planar equations above: the 3D form reduces to them exactly. The
+planar ``v_n`` is signed (``U . n``) and the 3D one is its magnitude along ``n`` or ``-n``;
+every law of :mod:`cablebody.loads` has ``f_n`` odd and ``f_t`` even in ``v_n``, so both are
+the same law.
 """
 
 from __future__ import annotations
@@ -20,6 +50,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from scipy.integrate import OdeSolution, solve_ivp
@@ -28,7 +59,7 @@ from ..errors import NumericalError
 from ..loads import DragLaw
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 
-__all__ = ["CableEquations", "Trajectory"]
+__all__ = ["CableEquations", "SpatialEquations", "Trajectory"]
 
 #: The integrators tried in turn, each with its budget of right-hand-side evaluations (a
 #: regular cable needs a few hundred to a few thousand).
@@ -36,8 +67,8 @@ _METHODS = (("DOP853", 20_000), ("LSODA", 50_000), ("Radau", 50_000))
 
 
 @dataclass(frozen=True)
-class CableEquations:
-    """The right-hand side of the equilibrium ODE for one cable in one stream.
+class _SectionEquations:
+    """What both forms share: one section's properties, the stream, the integration.
 
     Parameters
     ----------
@@ -46,11 +77,12 @@ class CableEquations:
     compliance : float
         ``1/EA``, 1/N (0: inextensible).
     density, diameter : float
-        Fluid density (kg/m^3) and cable diameter (m), for the drag law.
+        Fluid density (kg/m^3) and section diameter (m), for the drag law.
     drag : DragLaw or None
-        The case's drag law (None: no fluid load, e.g. a catenary in still water).
+        The section's drag law (None: no fluid load, e.g. a catenary in still water).
     stream : callable
-        ``stream(z)``: velocity of the fluid relative to the cable's frame along +x, m/s.
+        ``stream(z)``: velocity of the fluid relative to the line's supports, m/s: its x
+        component (a float) in the plane, the vector ``(u_x, u_y, u_z)`` in 3D.
     uniform : bool
         True when ``stream`` does not depend on ``z``.
     levels : tuple of float
@@ -63,9 +95,134 @@ class CableEquations:
     density: float
     diameter: float
     drag: DragLaw | None
-    stream: Callable[[float], float]
+    stream: Callable
     uniform: bool
     levels: tuple[float, ...] = ()
+
+    #: Index of the height and of the tension in the state.
+    HEIGHT: ClassVar[int]
+    TENSION: ClassVar[int]
+
+    def rhs(self, s: float, y: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def _scales(self, tension_scale: float, length_scale: float) -> np.ndarray:
+        """The absolute size of each state component (for the integration's ``atol``)."""
+        raise NotImplementedError
+
+    def _events(self, y0: np.ndarray, phi_start: float | None) -> list:
+        """Terminal events of the form besides the slack cable and the stream's levels."""
+        return []
+
+    def integrate(
+        self,
+        start: float,
+        end: float,
+        y0,
+        rtol: float,
+        tension_scale: float,
+        length_scale: float,
+        dense: bool = False,
+        phi_start: float | None = None,
+        first_step: float | None = None,
+    ) -> Trajectory:
+        """Integrate from arc length ``start`` to ``end`` (either direction).
+
+        Stops with :class:`SlackCableError` if the tension reaches zero on the way, with
+        :class:`NoEquilibriumError` if a planar cable would wind into a loop, and with
+        :class:`StaticsError` if no integrator of :data:`_METHODS` finishes within its
+        budget (a tension close to zero makes the equations singular): never an endless
+        solve.
+
+        Parameters
+        ----------
+        y0 : sequence of floats
+            The state at ``start``.
+        tension_scale, length_scale : float
+            Typical tension (N) and length (m), for the absolute tolerances.
+        phi_start : float, optional
+            The planar angle at the start of the whole line (the loop check counts the turn
+            from there); ``y0``'s own angle if not given.
+        first_step : float, optional
+            The integrator's first step, m (the last one of the stretch before, across a
+            break); scipy's own choice if not given.
+        """
+        atol = rtol * self._scales(tension_scale, length_scale)
+        height, tension = self.HEIGHT, self.TENSION
+
+        def slack(s, y):
+            return y[tension]
+
+        slack.terminal = True
+        slack.direction = -1
+        own = self._events(np.asarray(y0, float), phi_start)
+        crossings = [_level_crossing(level, height) for level in self.levels]
+        pieces, steps = [], 0
+        s_now, y_now = start, np.asarray(y0, float)
+        # The level just crossed (or started on) would fire again at once: skip it.
+        skip = next(
+            (
+                c
+                for c, level in zip(crossings, self.levels, strict=True)
+                if abs(y_now[height] - level) <= atol[height]
+            ),
+            None,
+        )
+        fixed = 1 + len(own)
+        while True:
+            events = [slack, *own] + [c for c in crossings if c is not skip]
+            solution = _solve_within_budget(
+                self.rhs, (s_now, end), y_now, rtol, atol, dense, events, first_step
+            )
+            first_step = None
+            steps += len(solution.t) - 1
+            if solution.status not in (0, 1):
+                raise StaticsError(
+                    f"the integration of the cable equations failed: {solution.message}"
+                )
+            if dense and solution.t[-1] != solution.t[0]:
+                pieces.append(solution.sol)
+            if solution.status == 0:
+                break
+            if solution.t_events[0].size:
+                where = float(solution.t_events[0][0])
+                raise SlackCableError(
+                    f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
+                    "the cable would be slack (in compression) there",
+                    arc_length=where,
+                )
+            if own and solution.t_events[1].size:
+                where = float(solution.t_events[1][0])
+                raise NoEquilibriumError(
+                    f"the cable would wind into a loop by s = {where:.6g} m from the bottom "
+                    "end: no equilibrium in this stream"
+                )
+            # The stream's shear jumps at a level of its table: restart the integrator
+            # there, so that no step straddles the kink (its error estimate would not see it).
+            fired = next(i for i, t in enumerate(solution.t_events[fixed:]) if t.size)
+            skip = events[fixed + fired]
+            s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
+        final = solution.y[:, -1]
+        if not np.all(np.isfinite(final)):
+            raise NumericalError(
+                "the integration of the cable equations gave non-finite values (overflow: "
+                f"end state {final.tolist()})"
+            )
+        last_step = abs(float(solution.t[-1] - solution.t[-2])) if solution.t.size > 1 else None
+        return Trajectory(
+            final=final,
+            solution=_joined(pieces) if dense else None,
+            steps=steps,
+            last_step=last_step,
+        )
+
+
+@dataclass(frozen=True)
+class CableEquations(_SectionEquations):
+    """The planar equations ``y = (x, z, T, phi)`` of one section (module docstring)."""
+
+    HEIGHT: ClassVar[int] = 1
+    TENSION: ClassVar[int] = 2
 
     def loads(self, z: float, phi: float) -> tuple[float, float]:
         """Fluid load per unit stretched length ``(f_t, f_n)`` on an element at rest, N/m."""
@@ -92,98 +249,116 @@ class CableEquations:
             ]
         )
 
-    def integrate(
-        self,
-        start: float,
-        end: float,
-        y0,
-        rtol: float,
-        tension_scale: float,
-        length_scale: float,
-        dense: bool = False,
-    ) -> Trajectory:
-        """Integrate from arc length ``start`` to ``end`` (either direction).
+    def _scales(self, tension_scale, length_scale):
+        return np.array([length_scale, length_scale, tension_scale, 1.0])
 
-        Stops with :class:`SlackCableError` if the tension reaches zero on the way, with
-        :class:`NoEquilibriumError` if the cable would wind into a loop, and with
-        :class:`StaticsError` if no integrator of :data:`_METHODS` finishes within its
-        budget (a tension close to zero makes the equations singular): never an endless
-        solve.
+    # The state from the earth-frame-like quantities of the solving frame (the plane is x-z).
+    @staticmethod
+    def state(position, force, like=None) -> np.ndarray:
+        """The state at ``position`` ``(x, y, z)`` where the line carries ``force`` (3-vector,
+        N); the angle is taken on the branch nearest ``like``'s, if given."""
+        phi = math.atan2(force[2], force[0])
+        if like is not None:
+            phi = like[3] + math.remainder(phi - like[3], 2 * math.pi)
+        return np.array([position[0], position[2], math.hypot(force[0], force[2]), phi])
 
-        Parameters
-        ----------
-        y0 : sequence of 4 floats
-            ``(x, z, T, phi)`` at ``start``.
-        tension_scale, length_scale : float
-            Typical tension (N) and length (m), for the absolute tolerances.
-        """
-        atol = rtol * np.array([length_scale, length_scale, tension_scale, 1.0])
+    @staticmethod
+    def directed(position, tension: float, elevation: float, azimuth: float) -> np.ndarray:
+        """The state at ``position`` with ``tension`` along the elevation angle (rad) from
+        +x (the azimuth is the plane's, 0)."""
+        return np.array([position[0], position[2], tension, elevation])
 
-        def slack(s, y):
-            return y[2]
+    @staticmethod
+    def force(y) -> np.ndarray:
+        """``F = T t`` of a state, N (3-vector, ``F_y = 0``)."""
+        return y[2] * np.array([math.cos(y[3]), 0.0, math.sin(y[3])])
 
-        slack.terminal = True
-        slack.direction = -1
-        phi_start = float(y0[3])
+    @staticmethod
+    def position(y) -> np.ndarray:
+        """``(x, y, z)`` of a state, m (``y = 0`` in the solving frame)."""
+        return np.array([y[0], 0.0, y[1]])
+
+    def _events(self, y0, phi_start):
+        start = float(y0[3]) if phi_start is None else phi_start
 
         def loop(s, y):
-            return abs(y[3] - phi_start) - 2 * math.pi
+            return abs(y[3] - start) - 2 * math.pi
 
         loop.terminal = True
+        return [loop]
 
-        crossings = [_level_crossing(level) for level in self.levels]
-        pieces, steps = [], 0
-        s_now, y_now = start, np.asarray(y0, float)
-        # The level just crossed (or started on) would fire again at once: skip it.
-        skip = next(
-            (
-                c
-                for c, level in zip(crossings, self.levels, strict=True)
-                if abs(y_now[1] - level) <= atol[1]
-            ),
-            None,
+
+@dataclass(frozen=True)
+class SpatialEquations(_SectionEquations):
+    """The 3D equations ``y = (x, y, z, T, t_x, t_y, t_z)`` of one section (module
+    docstring). The tangent is integrated unnormalised and normalised where read: the
+    equations keep its length, so it drifts only by the integration's error."""
+
+    HEIGHT: ClassVar[int] = 2
+    TENSION: ClassVar[int] = 3
+
+    def fluid_load(self, z: float, tx: float, ty: float, tz: float) -> tuple:
+        """Fluid load per unit stretched length ``f`` on an element at rest with unit
+        tangent ``(tx, ty, tz)``, a 3-tuple in N/m."""
+        if self.drag is None:
+            return 0.0, 0.0, 0.0
+        ux, uy, uz = self.stream(z)
+        v_t = ux * tx + uy * ty + uz * tz
+        nx, ny, nz = ux - v_t * tx, uy - v_t * ty, uz - v_t * tz
+        v_n = math.sqrt(nx * nx + ny * ny + nz * nz)
+        f_t, f_n = self.drag.loads(self.density, self.diameter, v_t, v_n)
+        along = f_n / v_n if v_n > 0.0 else 0.0
+        return f_t * tx + along * nx, f_t * ty + along * ny, f_t * tz + along * nz
+
+    def rhs(self, s: float, y: np.ndarray) -> np.ndarray:
+        _, _, z, tension, tx, ty, tz = y
+        norm = math.sqrt(tx * tx + ty * ty + tz * tz)
+        tx, ty, tz = tx / norm, ty / norm, tz / norm
+        stretch = 1.0 + tension * self.compliance
+        fx, fy, fz = self.fluid_load(z, tx, ty, tz)
+        gx, gy, gz = -stretch * fx, -stretch * fy, self.weight - stretch * fz  # F'
+        rate = tx * gx + ty * gy + tz * gz  # dT/ds
+        return np.array(
+            [
+                stretch * tx,
+                stretch * ty,
+                stretch * tz,
+                rate,
+                (gx - rate * tx) / tension,
+                (gy - rate * ty) / tension,
+                (gz - rate * tz) / tension,
+            ]
         )
-        while True:
-            events = [slack, loop] + [c for c in crossings if c is not skip]
-            solution = _solve_within_budget(
-                self.rhs, (s_now, end), y_now, rtol, atol, dense, events
-            )
-            steps += len(solution.t) - 1
-            if solution.status not in (0, 1):
-                raise StaticsError(
-                    f"the integration of the cable equations failed: {solution.message}"
-                )
-            if dense and solution.t[-1] != solution.t[0]:
-                pieces.append(solution.sol)
-            if solution.status == 0:
-                break
-            if solution.t_events[0].size:
-                where = float(solution.t_events[0][0])
-                raise SlackCableError(
-                    f"the tension falls to zero at s = {where:.6g} m from the bottom end: "
-                    "the cable would be slack (in compression) there"
-                )
-            if solution.t_events[1].size:
-                where = float(solution.t_events[1][0])
-                raise NoEquilibriumError(
-                    f"the cable would wind into a loop by s = {where:.6g} m from the bottom "
-                    "end: no equilibrium in this stream"
-                )
-            # The stream's shear jumps at a level of its table: restart the integrator
-            # there, so that no step straddles the kink (its error estimate would not see it).
-            fired = next(i for i, t in enumerate(solution.t_events[2:]) if t.size)
-            skip = events[2 + fired]
-            s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
-        final = solution.y[:, -1]
-        if not np.all(np.isfinite(final)):
-            raise NumericalError(
-                "the integration of the cable equations gave non-finite values (overflow: "
-                f"end state {final.tolist()})"
-            )
-        return Trajectory(final=final, solution=_joined(pieces) if dense else None, steps=steps)
+
+    def _scales(self, tension_scale, length_scale):
+        return np.array([length_scale] * 3 + [tension_scale, 1.0, 1.0, 1.0])
+
+    @staticmethod
+    def state(position, force, like=None) -> np.ndarray:
+        """The state at ``position`` ``(x, y, z)`` where the line carries ``force`` (N)."""
+        tension = math.sqrt(force[0] ** 2 + force[1] ** 2 + force[2] ** 2)
+        return np.concatenate([position, [tension], np.asarray(force, float) / tension])
+
+    @staticmethod
+    def directed(position, tension: float, elevation: float, azimuth: float) -> np.ndarray:
+        """The state at ``position`` with ``tension`` along the elevation (from horizontal)
+        and azimuth (from +x towards +y) angles, rad."""
+        horizontal = math.cos(elevation)
+        tangent = [horizontal * math.cos(azimuth), horizontal * math.sin(azimuth)]
+        return np.array([*position, tension, *tangent, math.sin(elevation)])
+
+    @staticmethod
+    def force(y) -> np.ndarray:
+        """``F = T t`` of a state, N (3-vector)."""
+        return y[3] * y[4:7] / math.sqrt(y[4] ** 2 + y[5] ** 2 + y[6] ** 2)
+
+    @staticmethod
+    def position(y) -> np.ndarray:
+        """``(x, y, z)`` of a state, m."""
+        return np.array(y[:3], float)
 
 
-def _solve_within_budget(rhs, span, y_start, rtol, atol, dense, events):
+def _solve_within_budget(rhs, span, y_start, rtol, atol, dense, events, first_step=None):
     """``solve_ivp`` by the methods of :data:`_METHODS` in turn, each within its budget.
 
     An explicit method first (the usual, non-stiff cable); a light cable near a free end can
@@ -208,6 +383,7 @@ def _solve_within_budget(rhs, span, y_start, rtol, atol, dense, events):
                 atol=atol,
                 dense_output=dense,
                 events=events,
+                first_step=None if first_step is None else min(first_step, abs(span[1] - span[0])),
             )
         except _BudgetExceeded as stop:
             where = float(stop.args[0])
@@ -222,9 +398,9 @@ class _BudgetExceeded(NumericalError):
     ``NumericalError`` should one ever escape)."""
 
 
-def _level_crossing(level: float):
+def _level_crossing(level: float, height: int):
     def crossing(s, y):
-        return y[1] - level
+        return y[height] - level
 
     crossing.terminal = True
     return crossing
@@ -241,8 +417,10 @@ def _joined(pieces: list[OdeSolution]) -> OdeSolution:
 
 @dataclass(frozen=True)
 class Trajectory:
-    """An integrated stretch of cable: the end state and, if asked, the dense solution."""
+    """An integrated stretch of cable: the end state, if asked the dense solution, the
+    steps taken and the last step's length (m)."""
 
     final: np.ndarray
     solution: Callable | None
     steps: int
+    last_step: float | None = None

@@ -106,7 +106,7 @@ class Joint:
 
 @dataclass(frozen=True)
 class StaticsResult:
-    """Equilibrium of a cable in the vertical plane of the stream.
+    """Equilibrium of a line in a stream, in the vertical plane or in three dimensions.
 
     Conventions (docs/theory/statics.md): x horizontal, z up; arc length ``s`` (unstretched)
     runs from the bottom end (free end, towed body or anchor) to the top end (towing point,
@@ -131,11 +131,16 @@ class StaticsResult:
         Final end-condition mismatch, m (0 when no iteration was needed).
     profile : callable
         ``profile(s)`` -> ``(x, z, tension, angle)`` at arc lengths ``s`` (m from the
-        bottom), shape ``(4, len(s))``.
+        bottom), shape ``(4, len(s))``; the solvers' profiles also have
+        ``profile.shape(s)`` -> ``(x, y, z, tension, t_x, t_y, t_z)``, shape ``(7, len(s))``
+        (a plain function is a line in the plane ``y = 0``).
     ends : ndarray, shape (4, 2)
         ``(x, z, tension, angle)`` at the bottom (column 0) and top (column 1) ends.
     samples : ndarray, shape (4, n), optional
         ``profile(arc_length)``, when the solver has it.
+    joints : tuple of Joint
+        Every section joint and attachment, bottom to top (the solver's profile carries
+        them: ``profile.joints``).
     arc_length, x, z, tension, angle : ndarray, shape (n,)
         Samples along the cable at ``case.statics.points`` equally spaced arc lengths,
         m, m, m, N, rad (read-only).
@@ -165,7 +170,7 @@ class StaticsResult:
             count = self.samples.shape[1]
         else:
             count = self.case.statics.points
-        return read_only(np.linspace(0.0, self.case.cable.length, count))
+        return read_only(np.linspace(0.0, self.line.length, count))
 
     @cached_property
     def _sampled(self) -> np.ndarray:
@@ -207,36 +212,42 @@ class StaticsResult:
         return self.line.planar
 
     @cached_property
+    def _shape_samples(self) -> np.ndarray:
+        return read_only(self.shape(self.arc_length))
+
+    @property
     def y(self) -> np.ndarray:
         """Lateral position of the samples, m, shape (n,) (constant for a planar line)."""
-        y0 = 0.0 if self.line.bottom is None else float(self.line.bottom[1])
-        return read_only(np.full(self.arc_length.shape, y0))
+        return self._shape_samples[1]
 
     @cached_property
     def tangent(self) -> np.ndarray:
         """Unit tangent at the samples, bottom to top, shape (n, 3)."""
-        angle = self.angle
-        return read_only(np.stack([np.cos(angle), np.zeros_like(angle), np.sin(angle)], axis=1))
+        return read_only(np.ascontiguousarray(self._shape_samples[4:7].T))
 
     def shape(self, s) -> np.ndarray:
         """``(x, y, z, tension, t_x, t_y, t_z)`` at arc lengths ``s`` (m from the bottom),
-        shape (7, m): the position, effective tension and unit tangent (bottom to top)."""
-        x, z, tension, angle = self.at(s)
-        y = np.full(x.shape, 0.0 if self.line.bottom is None else float(self.line.bottom[1]))
-        return np.vstack([x, y, z, tension, np.cos(angle), np.zeros_like(x), np.sin(angle)])
+        shape (7, m): the position, effective tension and unit tangent (bottom to top). At
+        a joint or attachment, the value just above it."""
+        s = np.atleast_1d(np.asarray(s, float))
+        shape = getattr(self.profile, "shape", None)
+        if shape is not None:
+            return shape(s)
+        x, z, tension, angle = self.profile(s)  # a line in the plane y = 0
+        zeros = np.zeros_like(x)
+        return np.vstack([x, zeros, z, tension, np.cos(angle), zeros, np.sin(angle)])
 
     @cached_property
     def joints(self) -> tuple[Joint, ...]:
         """Every section joint and attachment, bottom to top (:class:`Joint`)."""
-        return ()
+        return tuple(getattr(self.profile, "joints", ()))
 
     @property
     def touchdown(self) -> np.ndarray | None:
         """``(x, y, z)`` where the line leaves the seabed, m (None if none rests on it)."""
         if self.length_on_seabed <= 0.0:
             return None
-        x, z, _, _ = self.at(self.length_on_seabed)[:, 0]
-        return read_only(np.array([x, float(self.y[0]), z]))
+        return read_only(self.shape(self.length_on_seabed)[:3, 0])
 
     @property
     def layback_y(self) -> float:
@@ -270,15 +281,25 @@ class StaticsResult:
 
     @property
     def top_force(self) -> np.ndarray:
-        """Force of the cable on the top support, ``(F_x, F_z)`` in N."""
+        """Force of the cable on the top support, ``(F_x, F_z)`` in N (of a line out of the
+        x-z plane, the x and z components of ``-T t`` at the top)."""
+        if not self.planar:
+            return -self._end_force(self.line.length)
         return -self.top_tension * np.array([np.cos(self.top_angle), np.sin(self.top_angle)])
 
     @property
     def bottom_force(self) -> np.ndarray:
-        """Force of the cable on the bottom support or body, ``(F_x, F_z)`` in N."""
+        """Force of the cable on the bottom support or body, ``(F_x, F_z)`` in N (of a line
+        out of the x-z plane, the x and z components of ``T t`` at the bottom)."""
+        if not self.planar:
+            return self._end_force(0.0)
         return self.bottom_tension * np.array(
             [np.cos(self.bottom_angle), np.sin(self.bottom_angle)]
         )
+
+    def _end_force(self, s: float) -> np.ndarray:
+        row = self.shape(s)[:, 0]
+        return row[3] * row[[4, 6]]
 
     @property
     def layback(self) -> float:
@@ -293,9 +314,9 @@ class StaticsResult:
     @property
     def wall_tension(self) -> np.ndarray:
         """True (wall) tension ``T = T_e + rho g A (z - z_surface)``, N."""
-        fluid = self.case.fluid
-        area = self.case.cable.area
-        return self.tension + fluid.density * fluid.gravity * area * (self.z - fluid.free_surface)
+        line = self.line
+        area = np.pi * line.per_length("diameter", self.arc_length) ** 2 / 4
+        return self.tension + line.density * line.gravity * area * (self.z - line.free_surface)
 
     # ----------------------------------------------------------------- along the cable
     def at(self, s) -> np.ndarray:
@@ -307,7 +328,7 @@ class StaticsResult:
         if int(n) != n or n < 1:
             raise ValueError(f"segments: n must be a positive integer, got {n!r}")
         n = int(n)
-        edges = np.linspace(0.0, self.case.cable.length, n + 1)
+        edges = np.linspace(0.0, self.line.length, n + 1)
         lower, upper = edges[:-1], edges[1:]
         half = 0.5 * (upper - lower)
         nodes = (lower + half)[:, None] + half[:, None] * _GAUSS_NODES[None, :]
@@ -359,23 +380,14 @@ class StaticsResult:
         ----------
         ax : matplotlib Axes, sequence of Axes or Figure, optional
             Where to draw; a new pyplot figure if not given.
-        kind : {"shape", "tension", "overview"}
-            ``"shape"``: the cable coloured by tension
-            (:func:`~cablebody.plotting.statics.plot_shape`), returns an Axes;
-            ``"tension"``: tension and angle along the cable
-            (:func:`~cablebody.plotting.statics.plot_tension`), returns an array of two
-            Axes; ``"overview"``: both (:func:`~cablebody.plotting.statics.plot_statics`),
-            an array of three Axes.
+        kind : {"shape", "plan", "3d", "tension", "overview"}
+            ``"shape"``: the elevation coloured by tension, an Axes; ``"plan"``: the plan
+            view, an Axes; ``"3d"``: a 3D view, a 3D Axes; ``"tension"``: tension and angle
+            along the line, an array of two Axes; ``"overview"``: all of them that apply,
+            an array of Axes (:func:`cablebody.plotting.statics.plot`).
         **kwargs
-            Passed to that function (e.g. ``title="case name"``).
+            Passed to the plotting function (e.g. ``title="case name"``).
         """
         from ..plotting import statics as plots
 
-        functions = {
-            "shape": plots.plot_shape,
-            "tension": plots.plot_tension,
-            "overview": plots.plot_statics,
-        }
-        if kind not in functions:
-            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
-        return functions[kind](self, ax=ax, **kwargs)
+        return plots.plot(self, ax=ax, kind=kind, **kwargs)

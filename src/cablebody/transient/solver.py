@@ -1,10 +1,10 @@
 """``transient(case)``: integrate the linked-element cable through the ship's manoeuvre.
 
 The *solver* of the transient: build the model (:mod:`~cablebody.transient.model`), start
-from its exact steady tow at the initial speed (:mod:`.equilibrium`), integrate with
-``scipy.integrate.solve_ivp`` (error control, dense output at the requested times),
-restarting at the speed profile's kinks, watch the tension for slack, and hand back a
-:class:`TransientResult`.
+from its exact steady tow at the initial speed (:mod:`cablebody.transient.equilibrium`),
+integrate with ``scipy.integrate.solve_ivp`` (error control, dense output at the
+requested times), restarting at the speed profile's kinks, watch the tension for slack,
+and hand back a :class:`TransientResult`.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 r"""Transfer of the linearised cable's state along its length, and its end response.
 
 Three ways of carrying the fixed end's admissible states to the moving end
-(docs/theory/linear_cable.md, section 5), each a :class:`Transfer` named in
+(docs/theory/linear_cable.md, section 4), each a :class:`Transfer` named in
 :data:`TRANSFERS`:
 
 * ``"segments"``, :class:`SegmentTransfer` (DeLaurier TN 68): constant coefficients per

@@ -22,10 +22,12 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from ...errors import NumericalError
+from ...errors import NotApplicableError, NumericalError
 from ..coefficients import Equilibrium, Stations, in_plane_matrices, lateral_matrices
 from ..drag import DragDerivatives
 from ..errors import LinearInputError, LinearisationNotApplicable
+from ..junctions import SAME_POINT, jump
+from .exponential import thin_qr
 from .response import EndResponse
 
 if TYPE_CHECKING:
@@ -42,6 +44,10 @@ STATE_SIZE = {"in-plane": 4, "lateral": 2}
 #: ``(i, basis) -> (basis, R)``: the orthonormal basis carried across interval ``i`` (from
 #: the station nearer the fixed end to the other) and the triangular factor of the step.
 Advance = Callable[[int, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+#: Station index -> the (scaled) matrices ``(m, k_state, k_state)`` that carry the state
+#: across the junction there, in the direction of the walk (:meth:`Transfer._jumps`).
+Jumps = dict[int, np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -85,9 +91,12 @@ class Transfer(ABC):
        whether it takes replacement drag derivatives.
     3. A subclass implements ``_propagate(lam, plane, at, scale)`` and returns the bases
        and triangular factors at its stations (shapes as :class:`EndResponse`) and the
-       stations' arc lengths, ascending from the bottom. :meth:`_carry` does the walk
-       and the bookkeeping given a one-step ``advance``; :meth:`_coefficients` gives the
-       scaled matrices ``A0, A1, A2`` of ``y' = (A0 + lambda A1 + lambda^2 A2) y``.
+       stations' arc lengths, ascending from the bottom. Its stations include every
+       junction of the line (a section joint or an attachment, where the coefficients
+       jump), and no interval straddles one. :meth:`_carry` does the walk and the
+       bookkeeping given a one-step ``advance`` and the jumps at the junctions
+       (:meth:`_jumps`); :meth:`_coefficients` gives the scaled matrices ``A0, A1, A2``
+       of ``y' = (A0 + lambda A1 + lambda^2 A2) y``.
     4. It may override :meth:`_tension_scale`, the tension (N) the state is scaled by.
 
     :meth:`end_response` is public and not overridden: it checks the arguments, scales
@@ -152,6 +161,8 @@ class Transfer(ABC):
         ------
         LinearInputError
             For an unknown ``plane`` or ``at``.
+        NotApplicableError
+            If an attachment sits on the moving end (give its mass and drag to the body).
         LinearisationNotApplicable
             If the moving end has no tension (a free end) in the plane.
         NumericalError
@@ -161,17 +172,18 @@ class Transfer(ABC):
             raise LinearInputError(f"plane must be one of {PLANES}, got {plane!r}")
         if at not in ENDS:
             raise LinearInputError(f"at must be one of {ENDS}, got {at!r}")
+        self._check_moving_end(at)
         lam = np.atleast_1d(np.asarray(growth_rate, complex))
         tension, angle = self._end_frame(at)
         if plane == "in-plane" and not tension > 0:
             raise LinearisationNotApplicable(
                 f"the {at} end has no tension (a free end): it has no impedance"
             )
-        constants = self.equilibrium.constants
+        length = self.equilibrium.length
         if plane == "in-plane":
-            scale = np.array([constants.length, constants.length, self._tension_scale(), 1.0])
+            scale = np.array([length, length, self._tension_scale(), 1.0])
         else:
-            scale = np.array([constants.length, self._tension_scale()])
+            scale = np.array([length, self._tension_scale()])
         bases, triangles, arc_length = self._propagate(lam, plane, at, scale)
         return self._finish(lam, at, plane, bases, triangles, arc_length, scale, tension, angle)
 
@@ -193,21 +205,52 @@ class Transfer(ABC):
     def _coefficients(self, stations: Stations, plane: str, scale: np.ndarray):
         """``A0, A1, A2`` at ``stations`` for the scaled state, each ``(n, k_state, k_state)``."""
         build = in_plane_matrices if plane == "in-plane" else lateral_matrices
-        a0, a1, a2 = build(stations, self.equilibrium.constants, self.rotating_stream)
-        # Scaled state y_hat = y / scale: A_hat = D^-1 A D with D = diag(scale).
-        factor = scale[None, None, :] / scale[None, :, None]
+        constants = self.equilibrium.constants_at(stations.section)
+        a0, a1, a2 = build(stations, constants, self.rotating_stream)
+        factor = _scaling(scale)
         return a0 * factor, a1 * factor, a2 * factor
+
+    def _jumps(self, lam: np.ndarray, plane: str, at: str, scale, edges: np.ndarray) -> Jumps:
+        """The scaled jump matrices at the junctions, keyed by their station in ``edges``
+        (the stations, ascending), each oriented in the direction of the walk (upwards
+        when ``at`` is the top).
+
+        Raises
+        ------
+        LinearInputError
+            If a junction is not one of the stations.
+        """
+        out = {}
+        tolerance = SAME_POINT * self.equilibrium.length
+        for junction in self.equilibrium.junctions:
+            station = int(np.argmin(np.abs(edges - junction.at)))
+            if abs(edges[station] - junction.at) > tolerance:
+                raise LinearInputError(
+                    f"the transfer's stations must include every joint and attachment: none "
+                    f"at {junction.name!r} (s = {junction.at:.6g} m)"
+                )
+            out[station] = jump(junction, lam, plane, upward=at == "top") * _scaling(scale)
+        return out
 
     @staticmethod
     def _carry(
-        lam: np.ndarray, plane: str, at: str, intervals: int, advance: Advance, every: int = 1
+        lam: np.ndarray,
+        plane: str,
+        at: str,
+        intervals: int,
+        advance: Advance,
+        every: int = 1,
+        jumps: Jumps | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Walk the fixed end's basis across ``intervals`` intervals towards ``at``.
 
         Interval ``i`` lies between stations ``i`` and ``i + 1`` (from the bottom);
-        ``advance(i, basis)`` carries the orthonormal basis across it. The basis is kept
-        at every ``every``-th station, with the product of the triangular factors since
-        the last one kept (the identity at the fixed end).
+        ``advance(i, basis)`` carries the orthonormal basis across it. ``jumps`` (station
+        -> matrix, :meth:`_jumps`) carry it across the junctions at inner stations: the
+        jump at station ``i + 1`` is taken with interval ``i``, after it going up and
+        before it going down, so that the basis kept at a junction is the state just
+        above it. The basis is kept at every ``every``-th station, with the product of
+        the triangular factors since the last one kept (the identity at the fixed end).
 
         Returns
         -------
@@ -225,10 +268,17 @@ class Transfer(ABC):
         triangles[:] = np.eye(k)
         bases[0 if at == "top" else p - 1] = basis
         order = range(intervals) if at == "top" else range(intervals - 1, -1, -1)
+        jumps = jumps or {}
         product = None
         for i in order:
+            if at == "bottom" and i + 1 in jumps:
+                basis, r = thin_qr(jumps[i + 1] @ basis)
+                product = r if product is None else r @ product
             basis, r = advance(i, basis)
             product = r if product is None else r @ product
+            if at == "top" and i + 1 in jumps:
+                basis, r = thin_qr(jumps[i + 1] @ basis)
+                product = r @ product
             station = i + 1 if at == "top" else i
             if station % every == 0:
                 bases[station // every], triangles[station // every] = basis, product
@@ -236,11 +286,24 @@ class Transfer(ABC):
         return bases, triangles
 
     # ------------------------------------------------------------------ the ends
+    def _check_moving_end(self, at: str) -> None:
+        """Refuse an attachment on the moving end (one on the fixed end does not move)."""
+        line = self.equilibrium.line
+        s_end = line.length if at == "top" else 0.0
+        for point in line.attachments:
+            if abs(point.at - s_end) <= SAME_POINT * line.length:
+                raise NotApplicableError(
+                    f"attachment {point.name!r} is on the {at} end, which moves: the linear "
+                    "analyses take its mass and drag with the body or buoy there; move it "
+                    "onto the line or into the end body"
+                )
+
     def _end_frame(self, at: str) -> tuple[float, float]:
         """The string tension (N) and angle (rad) of the equilibrium at the moving end."""
-        s_end = self.equilibrium.constants.length if at == "top" else 0.0
+        line = self.equilibrium.line
+        s_end, section = (line.length, len(line.sections) - 1) if at == "top" else (0.0, 0)
         _, z, tension, angle = self.equilibrium.result.at(s_end)[:, 0]
-        return float(self.equilibrium.string_tension(tension, z)), float(angle)
+        return float(self.equilibrium.string_tension(tension, z, section)), float(angle)
 
     @staticmethod
     def _finish(lam, at, plane, bases, triangles, arc_length, scale, tension, angle):
@@ -260,3 +323,9 @@ class Transfer(ABC):
                 "the transfer along the cable overflowed: use more segments (or the 'ode' method)"
             )
         return EndResponse(lam, at, plane, displacement, force, arc_length, scale, bases, triangles)
+
+
+def _scaling(scale: np.ndarray) -> np.ndarray:
+    """Factors taking a matrix ``A`` of the physical state to ``D^-1 A D`` of the scaled
+    state ``y / scale`` (``D = diag(scale)``), broadcast over leading axes."""
+    return scale[None, None, :] / scale[None, :, None]

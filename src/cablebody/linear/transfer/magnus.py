@@ -40,6 +40,10 @@ _GAUSS = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
 #: the Magnus grid's convergence there (the grid is still halved to ``rtol``).
 _KINK_SAMPLES = 401
 
+#: Steps shorter than this (relative to the line's length) next to a kink or a junction
+#: are slivers, and their inner edge is dropped.
+SLIVER = 1e-9
+
 
 def _commutator(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a @ b - b @ a
@@ -76,16 +80,16 @@ def coefficient_kinks(equilibrium: Equilibrium) -> np.ndarray:
     Where the cable crosses a level of a tabulated current (its shear jumps), and where
     a component of the relative stream on the cable changes sign (``v_t = W cos phi`` or
     ``v_n = -W sin phi``: quadratic drag derivatives such as ``2 k |v_n|`` have a kink).
+    The junctions (section joints, attachments) are not kinks but jumps: the transfer
+    places them itself.
     """
-    result = equilibrium.result
-    s = np.linspace(0.0, equilibrium.constants.length, _KINK_SAMPLES)
+    result, line = equilibrium.result, equilibrium.line
+    s = np.linspace(0.0, line.length, _KINK_SAMPLES)
     z = result.at(s)[1]
     kinks: list[float] = []
-    fluid = result.case.fluid
-    if not fluid.has_uniform_current:
-        for level in fluid.current.levels:
-            kinks += _crossings(z - level, s, lambda x, h=level: result.at(x)[1, 0] - h)
-    if result.case.cable.drag is not None:
+    for level in line.stream.levels:
+        kinks += _crossings(z - level, s, lambda x, h=level: result.at(x)[1, 0] - h)
+    if any(section.drag is not None for section in line.sections):
 
         def components(x):
             _, z_x, _, phi_x = result.at(x)
@@ -121,7 +125,9 @@ class MagnusTransfer(Transfer):
         Target accuracy of the end response (agreement of successive grids).
     points : int
         Steps of the coarsest grid; their ``points + 1`` edges, with the kinks of the
-        coefficients, are the stations at which ``states`` are reported.
+        coefficients and the junctions (crossed by their jump matrices,
+        :mod:`cablebody.linear.junctions`), are the stations at which ``states`` are
+        reported.
     max_level : int
         The grid is halved at most this many times (``points * 2**max_level`` steps).
     """
@@ -174,14 +180,20 @@ class MagnusTransfer(Transfer):
         return bases, triangles, coarse
 
     def _coarse_edges(self) -> np.ndarray:
-        length = self.equilibrium.constants.length
+        """The coarsest grid: equal steps, the kinks and the junctions (which are kept;
+        other edges within a sliver of them are dropped)."""
+        length = self.equilibrium.length
         edges = np.union1d(
             np.linspace(0.0, length, self.points + 1), coefficient_kinks(self.equilibrium)
         )
+        breaks = np.array([junction.at for junction in self.equilibrium.junctions])
+        if breaks.size:
+            near = np.min(np.abs(edges[:, None] - breaks[None, :]), axis=1) <= SLIVER * length
+            edges = np.union1d(edges[~near], breaks)
         # drop slivers next to a kink
-        keep = np.append(np.diff(edges) > 1e-9 * length, True)
+        keep = np.append(np.diff(edges) > SLIVER * length, True)
         keep[-1] = True
-        return edges[keep]
+        return edges[keep | np.isin(edges, breaks)]
 
     def _on_grid(self, lam, plane, at, scale, edges, coarse_every):
         """Bases at every ``coarse_every``-th edge and the R products between them."""
@@ -201,4 +213,5 @@ class MagnusTransfer(Transfer):
         def across(step, basis):
             return advance(transfers[:, step], pieces[step], basis)
 
-        return self._carry(lam, plane, at, len(h), across, coarse_every)
+        jumps = self._jumps(lam, plane, at, scale, edges)
+        return self._carry(lam, plane, at, len(h), across, coarse_every, jumps)

@@ -24,6 +24,8 @@ class SolveIvpTransfer(Transfer):
 
     Complex states, all growth rates in one system, from station to station along the
     dense equilibrium; the basis is re-orthonormalised (Householder QR) at each station.
+    The junctions (section joints, attachments) are stations too, crossed by their jump
+    matrices (:mod:`cablebody.linear.junctions`).
     Slower than :class:`~cablebody.linear.transfer.magnus.MagnusTransfer` and independent
     of it.
 
@@ -35,8 +37,8 @@ class SolveIvpTransfer(Transfer):
         Relative tolerance of the integration (of the orthonormalised states); the
         absolute one is ``rtol / 1000``.
     points : int
-        Stations (equally spaced, ends included) at which the states are
-        re-orthonormalised and reported.
+        Stations (equally spaced, ends included; with the junctions) at which the states
+        are re-orthonormalised and reported.
     """
 
     name: ClassVar[str] = "ode"
@@ -55,18 +57,27 @@ class SolveIvpTransfer(Transfer):
         k = k_state // 2
         lam_ = lam[:, None, None]
 
-        def rhs(s, y):
-            st = stations_at(equilibrium, s, self.drag)
+        def rhs(s, y, top):
+            # the interval's top edge takes the values just below a junction there
+            st = stations_at(equilibrium, s, self.drag, below=s >= top)
             a0, a1, a2 = self._coefficients(st, plane, scale)
             a = a0[0] + lam_ * a1[0] + lam_**2 * a2[0]
             return (a @ y.reshape(m, k_state, k)).ravel()
 
-        edges = np.linspace(0.0, equilibrium.constants.length, max(int(self.points), 2))
+        edges = np.linspace(0.0, equilibrium.length, max(int(self.points), 2))
+        if equilibrium.junctions:
+            edges = np.union1d(edges, [junction.at for junction in equilibrium.junctions])
 
         def across(i, basis):
             span = (edges[i], edges[i + 1]) if at == "top" else (edges[i + 1], edges[i])
             solution = solve_ivp(
-                rhs, span, basis.ravel(), method="DOP853", rtol=self.rtol, atol=self.rtol * 1e-3
+                rhs,
+                span,
+                basis.ravel(),
+                method="DOP853",
+                rtol=self.rtol,
+                atol=self.rtol * 1e-3,
+                args=(edges[i + 1],),
             )
             if solution.status != 0:
                 raise NumericalError(
@@ -74,5 +85,6 @@ class SolveIvpTransfer(Transfer):
                 )
             return np.linalg.qr(solution.y[:, -1].reshape(m, k_state, k))
 
-        bases, triangles = self._carry(lam, plane, at, len(edges) - 1, across)
+        jumps = self._jumps(lam, plane, at, scale, edges)
+        bases, triangles = self._carry(lam, plane, at, len(edges) - 1, across, jumps=jumps)
         return bases, triangles, edges

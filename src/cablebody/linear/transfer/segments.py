@@ -28,11 +28,14 @@ class SegmentTransfer(Transfer):
     response converges to the exact ODE's as ``1/n^2``. The states are reported at the
     segments' edges.
 
+    At a junction (a section joint or an attachment, always a segment edge) the state is
+    carried across by the jump matrix of :mod:`cablebody.linear.junctions`.
+
     Attributes
     ----------
     stations : Stations
-        Segments covering the cable from the bottom up, each with ``length > 0``
-        (:meth:`LinearCable.segments`).
+        Segments covering the cable from the bottom up, each with ``length > 0``, with
+        an edge at every junction (:meth:`LinearCable.segments`).
     """
 
     name: ClassVar[str] = "segments"
@@ -62,8 +65,7 @@ class SegmentTransfer(Transfer):
         def across(segment, basis):
             return advance(transfers[:, segment], pieces[segment], basis)
 
-        bases, triangles = self._carry(lam, plane, at, len(stations), across)
-        edges = np.append(
-            stations.arc_length - 0.5 * stations.length, self.equilibrium.constants.length
-        )
+        edges = np.append(stations.arc_length - 0.5 * stations.length, self.equilibrium.length)
+        jumps = self._jumps(lam, plane, at, scale, edges)
+        bases, triangles = self._carry(lam, plane, at, len(stations), across, jumps=jumps)
         return bases, triangles, edges

@@ -1,0 +1,132 @@
+"""The block-banded Newton matrix of the lumped line and its O(n) solve.
+
+Unknowns are ordered node by node, ``(x_i, y_i, z_i, T_i)`` for node ``i`` and the
+element above it, and ``(x_n, y_n, z_n)`` for the top node: ``4 n + 3`` in all. A node's
+equation involves only its two neighbours and its two elements, and an element's only its
+two nodes, so the matrix has 6 diagonals below and 6 above the main one whatever ``n``
+(docs/theory/transient_lumped.md, section 4). It is stored as LAPACK's banded array,
+column-major with room for the fill-in of pivoting (``ab[2 b + i - j, j] = A[i, j]``,
+``b = 6``), factored once by ``gbtrf`` (LU with partial pivoting, ``O(n)``) and solved by
+``gbtrs`` for the Newton correction and for the step's error estimate.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import LinAlgError
+from scipy.linalg.lapack import dgbtrf, dgbtrs
+
+__all__ = ["BAND", "BandedLayout"]
+
+#: Diagonals below and above the main one.
+BAND = 6
+#: Rows of the banded array: the fill-in rows, the upper band, the diagonal, the lower band.
+_ROWS = 3 * BAND + 1
+
+
+class BandedLayout:
+    """Where each Jacobian entry of a line of ``elements`` elements goes in the banded array.
+
+    Parameters
+    ----------
+    elements : int
+    fixed : ndarray of bool, shape (elements + 1,)
+        Nodes whose positions are given: their rows become identity rows.
+    """
+
+    def __init__(self, elements: int, fixed: np.ndarray):
+        self.elements = n = elements
+        self.size = 4 * n + 3
+        lower = np.arange(n)
+        upper = lower + 1
+        nodes = np.arange(n + 1)
+        # node-node blocks of each element (rows of a or b, columns of a or b), node blocks
+        self.pairs = {
+            (r, c): self._block(rows, cols)
+            for r, rows in (("a", lower), ("b", upper))
+            for c, cols in (("a", lower), ("b", upper))
+        }
+        self.diagonal = self._block(nodes, nodes)
+        tension = 4 * lower + 3
+        self.node_tension = {
+            "a": self._flat(4 * lower[:, None] + np.arange(3), tension[:, None]),
+            "b": self._flat(4 * upper[:, None] + np.arange(3), tension[:, None]),
+        }
+        self.tension_node = {
+            "a": self._flat(tension[:, None], 4 * lower[:, None] + np.arange(3)),
+            "b": self._flat(tension[:, None], 4 * upper[:, None] + np.arange(3)),
+        }
+        self.tension_tension = self._flat(tension, tension)
+        rows = (4 * np.flatnonzero(fixed)[:, None] + np.arange(3)).ravel()
+        self.fixed_rows = rows
+        columns = rows[:, None] + np.arange(-BAND, BAND + 1)
+        inside = (columns >= 0) & (columns < self.size)
+        self._fixed_entries = self._flat(np.broadcast_to(rows[:, None], columns.shape), columns)[
+            inside
+        ]
+        self._fixed_diagonal = self._flat(rows, rows)
+        self.positions = (4 * nodes[:, None] + np.arange(3)).ravel()
+        self.tensions = tension
+
+    def _flat(self, rows, cols) -> np.ndarray:
+        """Index of ``A[rows, cols]`` in the banded array, column by column."""
+        return cols * _ROWS + 2 * BAND + rows - cols
+
+    def _block(self, rows, cols) -> np.ndarray:
+        """Flat indices of the 3 x 3 blocks (node ``rows[k]``, node ``cols[k]``), (k, 3, 3)."""
+        r = 4 * rows[:, None, None] + np.arange(3)[None, :, None]
+        c = 4 * cols[:, None, None] + np.arange(3)[None, None, :]
+        return self._flat(r, c)
+
+    def assemble(self, indices: list, values: list) -> np.ndarray:
+        """The banded array (Fortran order) from entries (flat indices and values, summed
+        where repeated), with identity rows for the fixed nodes."""
+        flat = np.bincount(
+            np.concatenate([i.ravel() for i in indices]),
+            weights=np.concatenate([v.ravel() for v in values]),
+            minlength=_ROWS * self.size,
+        )
+        flat[self._fixed_entries] = 0.0
+        flat[self._fixed_diagonal] = 1.0
+        return flat.reshape(self.size, _ROWS).T
+
+    def factor(self, banded: np.ndarray):
+        """The LU factors of the matrix (LAPACK ``gbtrf``), for :meth:`solve`.
+
+        Raises
+        ------
+        LinAlgError
+            If the matrix is singular.
+        """
+        lu, pivots, info = dgbtrf(banded, BAND, BAND, overwrite_ab=True)
+        if info != 0:
+            raise LinAlgError(f"singular Newton matrix (gbtrf info {info})")
+        return lu, pivots
+
+    def solve(self, factors, rhs: np.ndarray) -> np.ndarray:
+        """``A^-1 rhs`` from :meth:`factor`'s factors (LAPACK ``gbtrs``)."""
+        lu, pivots = factors
+        solution, info = dgbtrs(lu, BAND, BAND, rhs, pivots)
+        if info != 0:  # pragma: no cover - gbtrs fails only on bad arguments
+            raise LinAlgError(f"banded solve failed (gbtrs info {info})")
+        return solution
+
+    def split(self, vector: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Node positions ``(n + 1, 3)`` and element tensions ``(n,)`` of an unknown vector."""
+        return vector[self.positions].reshape(-1, 3), vector[self.tensions]
+
+    def join(self, nodes: np.ndarray, elements: np.ndarray) -> np.ndarray:
+        """The unknown vector of node rows ``(n + 1, 3)`` and element rows ``(n,)``."""
+        out = np.empty(self.size)
+        out[self.positions] = nodes.ravel()
+        out[self.tensions] = elements
+        return out
+
+    def dense(self, banded: np.ndarray) -> np.ndarray:
+        """The full matrix (for tests of the Jacobian)."""
+        full = np.zeros((self.size, self.size))
+        for k in range(BAND, _ROWS):
+            offset = k - 2 * BAND  # row index minus column index on this diagonal
+            cols = np.arange(max(0, -offset), min(self.size, self.size - offset))
+            full[cols + offset, cols] = banded[k, cols]
+        return full

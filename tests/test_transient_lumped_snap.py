@@ -1,0 +1,95 @@
+"""Slack, snap and the seabed in the lumped-mass engine: a tether whose top drops and
+lifts again, and a catenary mooring whose touchdown moves with its fairlead.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import cablebody as cb
+from cablebody.case import case_from_dict
+from cablebody.line import line_of
+from cablebody.transient.lumped import HarmonicMotion, simulate
+
+from conftest import EXAMPLES
+
+#: A heavy, stiff tether 99.5 m long between an anchor 100 m down and its top: taut by
+#: 0.5 m of stretch (16.5 kN at the top, 8.8 kN at the anchor).
+TETHER = {
+    "fluid": {"density": 1025.0},
+    "cable": {
+        "length": 99.5,
+        "diameter": 0.05,
+        "mass_per_length": 10.0,
+        "axial_stiffness": 2e6,
+        "drag": {"law": "normal-tangential", "normal": 1.2, "tangential": 0.01},
+    },
+    "ends": {"anchor": [-5.0, -100.0], "fairlead": [0.0, 0.0]},
+}
+DROP = 1.5  # m, three times the stretch: the line goes slack
+LIFT = (6.0, 7.0)  # s: the top comes back up, fastest (2.36 m/s) half way
+
+
+def _smooth_step(t: float, start: float, end: float):
+    """0 -> 1 between ``start`` and ``end`` as (1 - cos)/2, with its two derivatives."""
+    if t <= start or t >= end:
+        return float(t >= end), 0.0, 0.0
+    k = math.pi / (end - start)
+    x = k * (t - start)
+    return 0.5 * (1 - math.cos(x)), 0.5 * k * math.sin(x), 0.5 * k * k * math.cos(x)
+
+
+def _drop_and_lift(t: float):
+    down, up = _smooth_step(t, 1.0, 3.0), _smooth_step(t, *LIFT)
+    z = [-DROP * (a - b) for a, b in zip(down, up, strict=True)]
+    return np.array([0.0, 0.0, z[0]]), np.array([0.0, 0.0, z[1]]), np.array([0.0, 0.0, z[2]])
+
+
+def test_slack_tether_snaps_when_its_top_lifts():
+    """The tether goes slack while its top is down and snaps taut as it lifts: the snap's
+    peak exceeds the static top tension, and stays below the static tension plus twice
+    the impedance jump ``sqrt(EA mu) v`` of an end re-tightened at the top's fastest
+    speed ``v`` (elementary wave theory: the jump, doubled where it reflects)."""
+    case = case_from_dict(TETHER)
+    static = cb.statics(case).top_tension
+    result = simulate(case, 9.0, elements=40, motion=_drop_and_lift, rtol=1e-3)
+    assert any(event.going_slack for event in result.slack_events)
+    lifting = [e for e in result.snap_events if LIFT[0] <= e.time <= LIFT[1] + 0.5]
+    assert lifting, result.snap_events
+    snap = max(lifting, key=lambda e: e.peak_tension)
+    speed = DROP * math.pi / (2 * (LIFT[1] - LIFT[0]))
+    impedance = math.sqrt(TETHER["cable"]["axial_stiffness"] * TETHER["cable"]["mass_per_length"])
+    assert static < snap.peak_tension < static + 2 * impedance * speed
+    assert snap.peak_time >= snap.time
+    assert result.summary()["max_snap_tension"] >= snap.peak_tension
+
+
+def test_touchdown_moves_with_the_fairlead_as_the_statics_says():
+    """A slow surge (3 m, 40 s period) of the seabed mooring: nodes touch down and lift off
+    where the grounded length changes, and at either extreme the last grounded node is
+    within one element (5.2 m) of the statics' touchdown for that fairlead position."""
+    case = cb.load_case(EXAMPLES / "mooring_two_point_seabed.toml")
+    top = line_of(case).top
+    period = 40.0
+    omega = 2 * math.pi / period
+    result = simulate(
+        case,
+        2.5 * period,
+        elements=48,
+        motion=HarmonicMotion(tuple(top), (3.0, 0.0, 0.0), omega, ramp=period / 2),
+        rtol=1e-3,
+        axial_damping_ratio=1.0,
+        output_interval=0.5,
+    )
+    touching = {e.touching for e in result.contact_events}
+    assert touching == {True, False}
+    model = result.model
+    element = model.length.max()
+    for time, offset in ((2 * period, 3.0), (2.5 * period, -3.0)):
+        index = int(np.argmin(np.abs(result.time - time)))
+        grounded = model.node_s[result.position[index, :, 2] < model.seabed]
+        moved = case.replace({"ends.fairlead": [top[0] + offset, top[2]]})
+        assert grounded.max() == pytest.approx(cb.statics(moved).length_on_seabed, abs=element)
