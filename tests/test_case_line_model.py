@@ -326,3 +326,21 @@ def test_cases_stay_equal_after_their_derived_values_are_built():
         case.cable.properties(1025.0, 9.81)
     assert a == b
     assert a != a.replace({"cable.length": "545 m"})
+
+
+def test_a_table_turning_from_0_to_180_deg_is_not_planar():
+    """Between a heading of 0 and one of 180 deg the interpolated heading passes 90 deg:
+    the stream has a y component there, so the line is not planar; all-180 deg is."""
+    from cablebody.environment import Fluid
+
+    turning = Fluid(
+        density=1025, current={"depth": [0, 100], "speed": [1, 1], "heading": ["0 deg", "180 deg"]}
+    )
+    assert not turning.has_planar_current
+    assert abs(turning.current_velocity(-50.0)[1]) == pytest.approx(1.0)
+    backwards = Fluid(
+        density=1025,
+        current={"depth": [0, 100], "speed": [1, 0.5], "heading": ["180 deg", "180 deg"]},
+    )
+    assert backwards.has_planar_current
+    np.testing.assert_array_equal(backwards.current_velocity(-100.0), (-0.5, 0.0))

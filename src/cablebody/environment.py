@@ -159,8 +159,13 @@ class CurrentProfile(BaseModel):
 
     @property
     def is_planar(self) -> bool:
-        """True when the stream flows along +x or -x at every level (the x-z plane)."""
-        return self.heading is None or all(planar_sign(h) is not None for h in self.heading)
+        """True when the stream flows along the x axis at every depth (the x-z plane): every
+        heading along +x, or every one along -x (between a heading of 0 and one of 180 deg
+        the interpolated heading turns through 90 deg, out of the plane)."""
+        if self.heading is None:
+            return True
+        signs = {planar_sign(h) for h in self.heading}
+        return len(signs) == 1 and None not in signs
 
     def velocity_at(self, z):
         """Horizontal velocity ``(u_x, u_y)`` at height ``z``, m/s (arrays: last axis 2)."""
