@@ -180,6 +180,23 @@ class Stream:
         return self.velocity(z)[..., 0]
 
     @property
+    def table(self) -> CurrentProfile | None:
+        """The case's current table (None for a uniform current)."""
+        return self._table
+
+    def shear(self, z) -> np.ndarray:
+        """``dW_x/dz`` at heights ``z`` (array), 1/s: piecewise constant between the levels
+        of a current table, zero outside them and for a uniform stream."""
+        z = np.asarray(z, float)
+        levels = np.asarray(self.levels, float)
+        if levels.size < 2:
+            return np.zeros_like(z)
+        slopes = np.diff(self.current(levels)[:, 0]) / np.diff(levels)
+        index = np.clip(np.searchsorted(levels, z) - 1, 0, len(slopes) - 1)
+        inside = (z > levels[0]) & (z < levels[-1])
+        return np.where(inside, slopes[index], 0.0) + 0.0 * z
+
+    @property
     def at_rest(self) -> bool:
         """True when the fluid does not move relative to the supports anywhere."""
         if self._table is None:

@@ -39,7 +39,7 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import NotApplicableError
-from ..line import Line, LineSection, Stream
+from ..line import Line, LineSection
 from ..statics.result import StaticsResult
 from .drag import DragDerivatives, drag_derivatives, equivalent_derivatives
 from .errors import LinearInputError, LinearisationError, LinearisationNotApplicable
@@ -273,7 +273,7 @@ class Equilibrium:
         """Relative stream ``W(z)`` along +x (m/s) and its shear ``dW/dz`` (1/s)."""
         z = np.asarray(z, float)
         stream = self.line.stream
-        return np.asarray(stream.along_x(z), float) + 0.0 * z, _shear(stream, z)
+        return np.asarray(stream.along_x(z), float) + 0.0 * z, stream.shear(z)
 
     def loads(self, v_t, v_n, section) -> tuple[np.ndarray, np.ndarray]:
         """Equilibrium fluid load ``(f_t, f_n)`` per stretched length, N/m, at relative
@@ -364,18 +364,6 @@ def _by_section(section, shape, compute) -> tuple[np.ndarray, ...]:
         for array, part in zip(out, parts, strict=True):
             array[where] = part
     return tuple(out)
-
-
-def _shear(stream: Stream, z: np.ndarray) -> np.ndarray:
-    """``dW/dz`` of the stream's x component (1/s), piecewise constant between the levels
-    of a current table (zero outside them and for a uniform stream)."""
-    levels = np.asarray(stream.levels, float)
-    if levels.size < 2:
-        return np.zeros_like(z)
-    slopes = np.diff(stream.current(levels)[:, 0]) / np.diff(levels)
-    index = np.clip(np.searchsorted(levels, z) - 1, 0, len(slopes) - 1)
-    inside = (z > levels[0]) & (z < levels[-1])
-    return np.where(inside, slopes[index], 0.0) + 0.0 * z
 
 
 def stations_at(equilibrium: Equilibrium, s, how: str = "jacobian", below=False) -> Stations:

@@ -306,7 +306,7 @@ def _current(stream: Stream, planar: bool) -> Callable:
     asks for it at every evaluation): its x component for a planar line, else ``(u_x,
     u_y)``. The same numbers as :meth:`Stream.current`, whose array arithmetic costs some
     40 us a call on a table."""
-    table = stream._table  # the record's current table (None: uniform)
+    table = stream.table  # the record's current table (None: uniform)
     if table is None:
         ux, uy, _ = (float(v) for v in stream.current(0.0))
         return (lambda z: ux) if planar else (lambda z: (ux, uy))
