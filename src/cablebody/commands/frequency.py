@@ -38,7 +38,7 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
     lines = [
         f"{source}: force operators of the {result.case.cable.length:g} m cable at "
         f"{omega.size} frequencies, {omega[0]:.4g} to {omega[-1]:.4g} rad/s "
-        f"(drag linearisation: {result.drag})",
+        f"(drag linearisation: {result.describe_drag()})",
         f"  top tension {result.equilibrium.top_tension:.6g} N, angle "
         f"{result.equilibrium.top_angle:.5f} rad; quasi-static stiffness (N/m): "
         f"[[{static[0, 0]:.6g}, {static[0, 1]:.6g}], [{static[1, 0]:.6g}, {static[1, 1]:.6g}]]",

@@ -108,7 +108,7 @@ class FrequencyResult:
     heave_natural_frequency : float or None
         Breslin's uncoupled heave frequency (eq. 90 with heave alone), rad/s.
     drag : str
-        The drag linearisation used.
+        The drag linearisation used (``"auto"`` resolved: ``"equivalent"`` in still water).
     """
 
     case: Case
@@ -126,6 +126,23 @@ class FrequencyResult:
     def omega(self) -> np.ndarray:
         """Frequencies, rad/s."""
         return self.cable.omega
+
+    @property
+    def drag_amplitude(self) -> float | None:
+        """The motion the equivalent linearisation is taken at, m: the top motion's
+        amplitude (without a buoy) or the wave amplitude (with one); None for the others."""
+        if self.drag != "equivalent":
+            return None
+        settings = self.case.frequency
+        return settings.amplitude if self.buoy is None else settings.wave_amplitude
+
+    def describe_drag(self) -> str:
+        """``"jacobian"``, or ``"equivalent at a 1 m top motion"`` (``"... 1 m waves"``)."""
+        amplitude = self.drag_amplitude
+        if amplitude is None:
+            return self.drag
+        motion = "top motion" if self.buoy is None else "waves"
+        return f"equivalent at {amplitude:g} m {motion}"
 
     @property
     def velocity_operators(self) -> np.ndarray:
@@ -178,6 +195,7 @@ class FrequencyResult:
                 "top_tension_per_wave_amplitude": "N/m",
             },
             "drag_linearisation": self.drag,
+            "drag_amplitude": self.drag_amplitude,  # m, None unless equivalent
             "frequencies": entries,
             # rad/s (None: below the lowest computed frequency); "_beyond_range": never
             # reached within the computed frequencies.

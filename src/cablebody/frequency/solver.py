@@ -16,7 +16,7 @@ from .coupling import buoy_response, natural_frequencies
 from .operators import CableOperators, cable_operators
 from .result import FrequencyResult
 
-__all__ = ["frequency"]
+__all__ = ["drag_linearisation", "frequency"]
 
 
 def frequency(
@@ -83,7 +83,8 @@ def frequency(
     except NotApplicableError as error:
         raise NotApplicableError(f"frequency: {error}") from None
     equilibrium = check_equilibrium(case, equilibrium) or statics(case)
-    drag = "jacobian" if settings.drag == "equivalent" else settings.drag
+    linearisation = drag_linearisation(case)
+    drag = "jacobian" if linearisation == "equivalent" else linearisation
     cable = LinearCable.from_statics(
         equilibrium,
         drag=drag,
@@ -96,7 +97,7 @@ def frequency(
         "rtol": settings.rtol,
         "points": settings.points,
     }
-    equivalent = settings.drag == "equivalent"
+    equivalent = linearisation == "equivalent"
     buoy = case.buoy
     if not equivalent or buoy is None:
         operators = cable_operators(
@@ -123,8 +124,19 @@ def frequency(
         buoy=response,
         natural_frequencies=frequencies,
         heave_natural_frequency=heave,
-        drag=settings.drag,
+        drag=linearisation,
     )
+
+
+def drag_linearisation(case: Case) -> str:
+    """The drag linearisation a frequency response of ``case`` uses: its ``[frequency]
+    drag``, with ``"auto"`` resolved to ``"equivalent"`` in still water (the Jacobian of a
+    quadratic drag about zero velocity is zero: no damping) and ``"jacobian"`` in a stream.
+    """
+    name = case.frequency.drag
+    if name != "auto":
+        return name
+    return "equivalent" if line_of(case).stream.at_rest else "jacobian"
 
 
 def _coupled_equivalent(cable, buoy, omega, settings, options) -> CableOperators:

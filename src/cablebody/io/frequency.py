@@ -54,6 +54,7 @@ def frequency_dataset(result: FrequencyResult) -> xr.Dataset:
     attrs = {
         "title": "cablebody frequency response",
         "drag_linearisation": result.drag,
+        **({} if result.drag_amplitude is None else {"drag_amplitude_m": result.drag_amplitude}),
         "top_tension_static": float(result.equilibrium.top_tension),
         "top_angle_static": float(result.equilibrium.top_angle),
         "conventions": _CONVENTIONS,

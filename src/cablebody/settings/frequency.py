@@ -85,14 +85,18 @@ class FrequencySettings(BaseModel):
         Relative accuracy of the force operators (``magnus``, ``ode``).
     points : int
         Stations along the cable at which dynamic tension and angle are reported.
-    drag : "jacobian", "breslin" or "equivalent"
+    drag : "auto", "jacobian", "breslin" or "equivalent"
         Linearisation of the drag (:mod:`cablebody.linear.drag`). ``equivalent`` iterates
         an amplitude-dependent linearisation to the response to a top motion of
         ``amplitude`` (without a buoy) or to waves of ``wave_amplitude`` (with one).
+        ``auto`` (default): ``equivalent`` in still water, where the derivatives of a
+        quadratic drag about zero velocity vanish and the Jacobian would leave the line
+        with no damping at all; ``jacobian`` in a stream.
     amplitude : m
-        Amplitude of the imposed top motion for ``drag = "equivalent"``.
+        Amplitude of the imposed top motion for ``drag = "equivalent"`` (default 1 m: give
+        the motion the line will see; the damping grows with it).
     wave_amplitude : m
-        Wave amplitude for ``drag = "equivalent"`` with a ``[buoy]``.
+        Wave amplitude for ``drag = "equivalent"`` with a ``[buoy]`` (default 1 m).
     rotating_stream : bool
         Breslin's added-mass force of the turning stream (App. A eq. A21; default off).
     wall_tension : bool
@@ -113,7 +117,7 @@ class FrequencySettings(BaseModel):
     segments: int = Field(default=64, ge=1, le=100_000)
     rtol: float = Field(default=1e-8, ge=1e-13, lt=1e-2)
     points: int = Field(default=33, ge=2, le=10_000)
-    drag: Literal["jacobian", "breslin", "equivalent"] = "jacobian"
+    drag: Literal["auto", "jacobian", "breslin", "equivalent"] = "auto"
     amplitude: Length = Field(default=1.0, gt=0)
     wave_amplitude: Length = Field(default=1.0, gt=0)
     rotating_stream: bool = False
