@@ -14,12 +14,12 @@ from cablebody.waves import JONSWAP, PiersonMoskowitz, SpectrumTable, response_s
 
 def test_pierson_moskowitz_has_its_height_and_peak():
     """m0 = Hs^2/16 exactly (substitute u = (5/4)(wp/w)^4): the fraction of m0 above
-    k wp is 1 - exp(-5/(4 k^4)) and below wp/5 exp(-781), so the grid (wp/5 to 6 wp)
-    holds m0 (1 - 9.6e-4), to Simpson's error (1e-6 here). The peak, where dS/domega = 0,
+    k wp is 1 - exp(-5/(4 k^4)) and below wp/5 exp(-781), so the grid (wp/5 to 10 wp)
+    holds m0 (1 - 1.25e-4), to Simpson's error (1e-6 here). The peak, where dS/domega = 0,
     is at wp (1e-6 on a fine scan)."""
     sea = PiersonMoskowitz(hs="4 m", tp="10 s")
-    # Tail above k wp: the exact fraction of m0 is 1 - exp(-5/(4 k^4)) = 9.6e-4 for k = 6.
-    tail = 1 - math.exp(-5 / (4 * 6**4))
+    # Tail above k wp: the exact fraction of m0 is 1 - exp(-5/(4 k^4)) = 1.25e-4 for k = 10.
+    tail = 1 - math.exp(-5 / (4 * 10**4))
     assert sea.moment(0) == pytest.approx(16 / 16 * (1 - tail), rel=1e-6)
     omega = np.linspace(0.5, 0.8, 300_001)
     assert omega[np.argmax(sea.density(omega))] == pytest.approx(2 * math.pi / 10, rel=1e-6)
@@ -84,7 +84,7 @@ def test_response_statistics_match_a_simulated_narrow_band_sea():
     stats = response_statistics(omega, np.ones_like(omega), sea, duration=4 * 3600.0)
     assert stats.significant == pytest.approx(2 * math.sqrt(sea.moment(0, omega)), rel=1e-12)
     rng = np.random.default_rng(20261216)
-    d_omega = omega[1] - omega[0]
+    d_omega = np.gradient(omega)  # each component's share of the (geometric) grid
     amplitudes = np.sqrt(2 * sea.density(omega) * d_omega)
     phases = rng.uniform(0, 2 * math.pi, omega.size)
     t = np.arange(0.0, 4 * 3600.0, 0.5)

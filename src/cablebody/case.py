@@ -39,6 +39,7 @@ from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
 from .speed_profiles import SpeedProfile, TowSpeed, as_profile
 from .units import Angle, bounded
+from .waves import RAO, AnySpectrum
 
 __all__ = [
     "Case",
@@ -203,6 +204,8 @@ class Case(BaseModel):
     buoy: Buoy | None = None
     frequency: FrequencySettings | None = None
     stability: StabilitySettings = StabilitySettings()
+    waves: AnySpectrum | None = None
+    rao: RAO | None = None
 
     @model_validator(mode="after")
     def _one_configuration(self):
@@ -218,6 +221,11 @@ class Case(BaseModel):
             raise ValueError("[seabed] is only used with [ends] (a moored line)")
         if self.ends is not None and self.body is not None:
             raise ValueError("a body is carried by [tow] or [tether] cases, not by [ends]")
+        if self.rao is not None and self.buoy is not None:
+            raise ValueError(
+                "[rao] moves the top end of a line with a vessel; a [buoy] moves with the "
+                "waves itself (give one of them)"
+            )
         if self._stream_moves():
             for index, section in enumerate(self.cable.sections):
                 if section.drag is None:

@@ -37,13 +37,16 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from .units import Time, bounded
+from .settings.frequency import AngularFrequency
+from .units import Angle, Time, bounded
 
 __all__ = [
     "JONSWAP",
+    "RAO",
     "SPECTRA",
     "AnySpectrum",
     "PiersonMoskowitz",
+    "RAOComponent",
     "ResponseStatistics",
     "SpectrumTable",
     "WaveSpectrum",
@@ -56,9 +59,23 @@ _Period = bounded("time", 1e4)
 
 
 class WaveSpectrum(BaseModel, ABC):
-    """A one-sided wave elevation spectrum :math:`S(\\omega)`, m^2 s/rad."""
+    """A one-sided wave elevation spectrum :math:`S(\\omega)`, m^2 s/rad: a short-term sea
+    state (``[waves]`` in a case).
+
+    Attributes common to every spectrum
+    -----------------------------------
+    duration : s
+        The sea state's duration, for the most probable maximum (3 hours unless given).
+    points : int
+        Frequencies at which a frequency response is computed to integrate a response
+        spectrum over the sea (on :meth:`grid`; 300 unless given: enough for the moments
+        of a damped response to 1e-3; raise it for a lightly damped resonance).
+    """
 
     model_config = _MODEL
+
+    duration: Time = Field(default=10800.0, gt=0)
+    points: int = Field(default=300, ge=16, le=100_000)
 
     @abstractmethod
     def density(self, omega) -> np.ndarray:
@@ -66,9 +83,12 @@ class WaveSpectrum(BaseModel, ABC):
 
     def grid(self, points: int = 2000) -> np.ndarray:
         """Angular frequencies (rad/s) that resolve the spectrum for quadrature: from a
-        fifth of its peak frequency to six times it."""
+        fifth of its peak frequency to ten times it, geometrically spaced (a constant
+        relative resolution, finest at the peak's low side where the spectrum rises
+        steeply). The ``omega^-5`` tail beyond leaves out ``1.25/10^4`` of a
+        Pierson-Moskowitz sea's ``m0`` and 1.3 % of its ``m2`` (0.6 % on ``T_z``)."""
         peak = self.peak_frequency
-        return np.linspace(0.2 * peak, 6.0 * peak, points)
+        return np.geomspace(0.2 * peak, 10.0 * peak, points)
 
     @property
     @abstractmethod
@@ -167,6 +187,8 @@ class SpectrumTable(WaveSpectrum):
             raise ValueError("the table's frequencies must be non-negative and increasing")
         if np.any(np.asarray(y) < 0):
             raise ValueError("the table's densities cannot be negative")
+        if not np.any(np.asarray(y) > 0):
+            raise ValueError("the table's densities are all zero: a sea with no energy")
         return self
 
     def _table_raw(self):
@@ -280,3 +302,101 @@ def response_statistics(
         duration=float(duration),
         most_probable_maximum=mpm,
     )
+
+
+class RAOComponent(BaseModel):
+    """One motion's response amplitude operator: ``amplitude`` (m per m of wave amplitude)
+    and ``phase`` (lead on the wave crest at the origin; 0 unless given) at each of the
+    :class:`RAO`'s frequencies."""
+
+    model_config = _MODEL
+
+    amplitude: tuple[float, ...]
+    phase: tuple[Angle, ...] | None = None
+
+    @model_validator(mode="after")
+    def _check(self):
+        if any(not (math.isfinite(a) and a >= 0) for a in self.amplitude):
+            raise ValueError("amplitude: expected finite non-negative values (m/m)")
+        if self.phase is not None and len(self.phase) != len(self.amplitude):
+            raise ValueError(
+                f"phase: {len(self.phase)} values for {len(self.amplitude)} amplitudes"
+            )
+        return self
+
+
+class RAO(BaseModel):
+    """The top end's motion per metre of wave amplitude (``[rao]`` in a case): a vessel's
+    fairlead or towing point, as its seakeeping program gives it.
+
+    ``frequency`` lists the frequencies (angular "0.5 rad/s", "0.08 Hz", or periods
+    "12 s"), ``surge``, ``sway`` and ``heave`` each ``{ amplitude = [...], phase =
+    [...] }`` at them (a missing motion is zero). The displacement in a wave
+    ``Re(a e^{i omega t})`` is ``Re(a A e^{i phase} e^{i omega t})``: the frequency
+    domain's convention. Between the tabulated frequencies the amplitude and the
+    (unwrapped) phase are interpolated linearly; outside them the RAO is unknown, and a
+    sea with energy there is refused (:meth:`transfer`).
+    """
+
+    model_config = _MODEL
+
+    frequency: tuple[AngularFrequency, ...]
+    surge: RAOComponent | None = None
+    sway: RAOComponent | None = None
+    heave: RAOComponent | None = None
+
+    @model_validator(mode="after")
+    def _check(self):
+        count = len(self.frequency)
+        if count < 2:
+            raise ValueError("frequency: an RAO needs at least two frequencies")
+        if len(set(self.frequency)) != count:
+            raise ValueError("frequency: the frequencies must be distinct")
+        for name in ("surge", "sway", "heave"):
+            component = getattr(self, name)
+            if component is not None and len(component.amplitude) != count:
+                raise ValueError(
+                    f"{name}.amplitude: {len(component.amplitude)} values for {count} frequencies"
+                )
+        if all(getattr(self, name) is None for name in ("surge", "sway", "heave")):
+            raise ValueError("give at least one of surge, sway, heave")
+        return self
+
+    @property
+    def omega_range(self) -> tuple[float, float]:
+        """The lowest and highest tabulated angular frequency, rad/s."""
+        return min(self.frequency), max(self.frequency)
+
+    def transfer(self, omega) -> np.ndarray:
+        """Complex (surge, sway, heave) per metre of wave amplitude at ``omega`` (n,),
+        shape (n, 3), m/m; zero outside the table (see :func:`check_covers`)."""
+        omega = np.asarray(omega, float)
+        order = np.argsort(self.frequency)
+        table = np.asarray(self.frequency, float)[order]
+        out = np.zeros((omega.size, 3), complex)
+        inside = (omega >= table[0]) & (omega <= table[-1])
+        for k, name in enumerate(("surge", "sway", "heave")):
+            component = getattr(self, name)
+            if component is None:
+                continue
+            amplitude = np.asarray(component.amplitude, float)[order]
+            phase = (
+                np.zeros(table.size)
+                if component.phase is None
+                else np.asarray(component.phase, float)[order]
+            )
+            a = np.interp(omega, table, amplitude)
+            p = np.interp(omega, table, np.unwrap(phase))
+            out[:, k] = np.where(inside, a * np.exp(1j * p), 0.0)
+        return out
+
+
+def energy_outside(spectrum: WaveSpectrum, low: float, high: float) -> float:
+    """The fraction of the sea's variance at frequencies outside ``[low, high]`` rad/s."""
+    omega = spectrum.grid()
+    density = spectrum.density(omega)
+    from scipy.integrate import simpson
+
+    total = float(simpson(density, x=omega))
+    outside = np.where((omega < low) | (omega > high), density, 0.0)
+    return float(simpson(outside, x=omega)) / total if total > 0 else 0.0

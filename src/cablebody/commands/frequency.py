@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -20,10 +21,12 @@ from .common import (
     load_case_or_fail,
     new_figure,
     one_line_errors,
+    significant,
 )
 
 if TYPE_CHECKING:
     from ..frequency.result import FrequencyResult
+    from ..frequency.sea import SeaStateResponse
 
 __all__ = ["command", "format_summary", "write_plots"]
 
@@ -62,7 +65,33 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
             f"  largest heave RAO {abs(result.buoy.rao[peak, 1]):.4g} m/m at "
             f"{omega[peak]:.4g} rad/s"
         )
+    if result.sea is not None:
+        lines.extend(_sea_lines(result.sea))
     return "\n".join(lines)
+
+
+def _sea_lines(sea: SeaStateResponse) -> list[str]:
+    """The sea-state block of the summary: one line per response."""
+    from ..frequency.sea import UNITS
+
+    spectrum = sea.spectrum
+    lines = [
+        f"  sea state: {spectrum.spectrum}, Hs {spectrum.significant_height:.4g} m, Tp "
+        f"{2 * math.pi / spectrum.peak_frequency:.4g} s, "
+        f"{spectrum.duration / 3600:.3g} h (narrow-band statistics)",
+        "    response       significant  most probable max   Tz (s)",
+    ]
+    for name, stats in sea.statistics.items():
+        unit = UNITS[name]
+        lines.append(
+            f"    {name:<13}{significant(stats.significant):>12} {unit:<3}"
+            f"{significant(stats.most_probable_maximum):>14} {unit:<3}"
+            f"{stats.zero_crossing_period:9.4g}"
+        )
+    lines.append(
+        f"    most probable largest top tension {significant(sea.most_probable_max_tension)} N"
+    )
+    return lines
 
 
 def write_plots(result: FrequencyResult, plot: PlotTarget) -> list[Path]:

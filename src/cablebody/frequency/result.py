@@ -13,6 +13,7 @@ from ..errors import InputError
 from ..statics.result import StaticsResult
 from .coupling import BuoyResponse
 from .operators import CableOperators
+from .sea import SeaStateResponse
 
 __all__ = ["QUASI_STATIC_TOLERANCES", "FrequencyResult", "QuasiStaticBand"]
 
@@ -109,6 +110,9 @@ class FrequencyResult:
         Breslin's uncoupled heave frequency (eq. 90 with heave alone), rad/s.
     drag : str
         The drag linearisation used (``"auto"`` resolved: ``"equivalent"`` in still water).
+    sea : SeaStateResponse or None
+        With ``[waves]``: the responses' spectra and statistics in that sea
+        (:mod:`cablebody.frequency.sea`).
     """
 
     case: Case
@@ -118,6 +122,7 @@ class FrequencyResult:
     natural_frequencies: np.ndarray | None
     heave_natural_frequency: float | None
     drag: str
+    sea: SeaStateResponse | None = None
 
     def __post_init__(self):
         freeze_arrays(self)
@@ -212,6 +217,8 @@ class FrequencyResult:
                 None if not np.isfinite(w) else float(w) for w in self.natural_frequencies
             ]
             out["heave_natural_frequency"] = self.heave_natural_frequency
+        if self.sea is not None:
+            out["sea_state"] = self.sea.summary()
         return out
 
     def _repr_html_(self) -> str:

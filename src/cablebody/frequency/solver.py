@@ -3,18 +3,22 @@ with a ``[buoy]``, the moored buoy's response to waves."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from ..case import Case, CaseError, Configuration
 from ..errors import LinearisationError, NotApplicableError
 from ..line import line_of
 from ..linear import LinearCable, check_linearisable
+from ..settings.frequency import FrequencySettings
 from ..statics import statics
 from ..statics.result import StaticsResult
 from ..verbs import apply_overrides, check_equilibrium
 from .coupling import buoy_response, natural_frequencies
 from .operators import CableOperators, cable_operators
 from .result import FrequencyResult
+from .sea import sea_state_response
 
 __all__ = ["drag_linearisation", "frequency"]
 
@@ -67,9 +71,15 @@ def frequency(
     elif "values" in overrides or "range" in overrides:
         overrides = {"range": None, "values": None, **overrides}
     case = apply_overrides(case, "frequency", overrides)
+    if case.frequency is None and case.waves is not None:
+        # a sea state alone: the response on its own grid
+        grid = tuple(case.waves.grid(case.waves.points).tolist())
+        case = case.model_copy(update={"frequency": FrequencySettings(values=grid)})
     settings = case.frequency
     if settings is None:
-        raise CaseError("frequency: give the frequencies (a [frequency] section or omega=)")
+        raise CaseError(
+            "frequency: give the frequencies (a [frequency] section, [waves] or omega=)"
+        )
     omega = settings.angular_frequencies()
     if case.buoy is not None and case.configuration is not Configuration.TWO_POINT:
         raise NotApplicableError("buoy: a [buoy] is moored by a line between [ends] (its fairlead)")
@@ -83,6 +93,18 @@ def frequency(
     except NotApplicableError as error:
         raise NotApplicableError(f"frequency: {error}") from None
     equilibrium = check_equilibrium(case, equilibrium) or statics(case)
+    result = _respond(case, omega, equilibrium)
+    if case.waves is None:
+        return result
+    sea_omega = case.waves.grid(case.waves.points)
+    on_sea = result if np.array_equal(sea_omega, omega) else _respond(case, sea_omega, equilibrium)
+    sea = sea_state_response(on_sea, case.waves, case.rao)
+    return dataclasses.replace(result, sea=sea)
+
+
+def _respond(case: Case, omega: np.ndarray, equilibrium: StaticsResult) -> FrequencyResult:
+    """The frequency response of ``case`` at ``omega`` about ``equilibrium``."""
+    settings = case.frequency
     linearisation = drag_linearisation(case)
     drag = "jacobian" if linearisation == "equivalent" else linearisation
     cable = LinearCable.from_statics(
