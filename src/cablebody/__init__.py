@@ -33,6 +33,8 @@ _LAZY: dict[str, str] = {
     "frequency": "cablebody.frequency",
     "transient": "cablebody.transient",
     "sweep": "cablebody.sweep",
+    "sensitivity": "cablebody.sensitivity",
+    "uncertainty": "cablebody.sensitivity",
     "critical_length": "cablebody.stability.critical",
     "critical_speed": "cablebody.stability.critical",
     "root_locus": "cablebody.stability.locus",
@@ -111,11 +113,13 @@ __all__ = [
     "frequency",
     "load_case",
     "root_locus",
+    "sensitivity",
     "stability",
     "stability_map",
     "statics",
     "sweep",
     "transient",
+    "uncertainty",
 ]
 
 
@@ -160,6 +164,7 @@ if TYPE_CHECKING:  # what static checkers and IDEs see: the same names, eagerly
         TransientError,
     )
     from .frequency.result import FrequencyResult
+    from .sensitivity import sensitivity, uncertainty
     from .stability.critical import CriticalPoint, critical_length, critical_speed
     from .stability.locus import RootLocus, StabilityMap, root_locus, stability_map
     from .stability.result import StabilityResult

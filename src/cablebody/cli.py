@@ -31,6 +31,7 @@ COMMANDS: dict[str, str] = {
     "frequency": "frequency",
     "transient": "transient",
     "sweep": "sweep",
+    "sensitivity": "sensitivity",
     "demo": "demo",
     "examples": "examples",
 }

@@ -62,8 +62,8 @@ class WaveSpectrum(BaseModel, ABC):
     """A one-sided wave elevation spectrum :math:`S(\\omega)`, m^2 s/rad: a short-term sea
     state (``[waves]`` in a case).
 
-    Attributes common to every spectrum
-    -----------------------------------
+    Attributes
+    ----------
     duration : s
         The sea state's duration, for the most probable maximum (3 hours unless given).
     points : int
@@ -369,7 +369,8 @@ class RAO(BaseModel):
 
     def transfer(self, omega) -> np.ndarray:
         """Complex (surge, sway, heave) per metre of wave amplitude at ``omega`` (n,),
-        shape (n, 3), m/m; zero outside the table (see :func:`check_covers`)."""
+        shape (n, 3), m/m; zero outside the table (a sea with energy there is refused by
+        :func:`cablebody.frequency.sea.sea_state_response`)."""
         omega = np.asarray(omega, float)
         order = np.argsort(self.frequency)
         table = np.asarray(self.frequency, float)[order]
