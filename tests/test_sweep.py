@@ -480,3 +480,32 @@ def test_ctrl_c_on_the_command_line_then_resume(tmp_path):
     assert len(list(points.glob("*.json"))) == 120
     for name, mtime in kept.items():
         assert (points / name).stat().st_mtime_ns == mtime
+
+
+def test_quasi_static_band_outputs_are_the_results_own():
+    """The sweep's quasi-static band outputs equal FrequencyResult.quasi_static_band over
+    the case's [frequency] band (bit for bit: the same computation), and the operator
+    outputs refuse a band (they are read at one frequency)."""
+    case = cb.load_case(EXAMPLES / "chain_mooring_current.toml").replace(
+        {"frequency.range": ["0.001 rad/s", "2 rad/s"], "frequency.count": 30}
+    )
+    dataset = sweep(
+        case,
+        {"cable.length": [case.cable.length]},
+        "frequency",
+        ["quasi_static_band_5", "quasi_static_band_1"],
+        executor="serial",
+        progress=False,
+    ).dataset
+    direct = cb.frequency(case)
+    assert dataset["quasi_static_band_5"].values[0] == direct.quasi_static_band(0.05).omega
+    assert dataset["quasi_static_band_1"].values[0] == direct.quasi_static_band(0.01).omega
+    with pytest.raises(cb.CaseError, match="read at one frequency"):
+        sweep(
+            case,
+            {"cable.length": [case.cable.length]},
+            "frequency",
+            ["dX_dxdot_real"],
+            executor="serial",
+            progress=False,
+        )

@@ -14,7 +14,13 @@ from typing import Any
 from ..errors import CablebodyError
 from ..io.embedded import embedded_case
 
-__all__ = ["frequency_section"]
+__all__ = ["BAND_CASE", "frequency_section", "quasi_static_band_sweep"]
+
+#: The case whose scope and weight the quasi-static band sweep varies.
+BAND_CASE = "chain_mooring_current"
+#: Its lengths (m; the chord is 424 m) and masses per length (kg/m).
+BAND_LENGTHS = (428.0, 440.0, 460.0)
+BAND_MASSES = (60.0, 115.0, 170.0)
 
 
 def frequency_section(directory: Path, names: Sequence[str]):
@@ -74,5 +80,64 @@ def frequency_section(directory: Path, names: Sequence[str]):
         lines.append(text)
     if len(lines) == 2:
         lines.append("No embedded case has a [frequency] section.")
+    if BAND_CASE in names:
+        band_lines, band_summary = quasi_static_band_sweep(embedded_case(BAND_CASE))
+        lines += ["", *band_lines]
+        summaries["quasi_static_band_sweep"] = band_summary
     lines += ["", *(f"![{path.stem}]({path.name})" for path in figures)]
     return SectionResult("frequency", summaries, "\n".join(lines), tuple(figures), tuple(failures))
+
+
+def quasi_static_band_sweep(case) -> tuple[list[str], dict[str, Any]]:
+    """Breslin's question over scopes and weights: the frequency up to which the static
+    stiffness is within 5 % (and 1 %) of the force operator, for the chain in its current
+    (a sweep over length and mass per length, 40 frequencies from 0.001 to 2 rad/s)."""
+    import math
+    import warnings
+
+    import numpy as np
+
+    from ..sweep import sweep
+
+    band = case.replace({"frequency.range": ["0.001 rad/s", "2 rad/s"], "frequency.count": 40})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the longer lines sag below the pile anchor: known
+        data = sweep(
+            band,
+            {"cable.length": list(BAND_LENGTHS), "cable.mass_per_length": list(BAND_MASSES)},
+            "frequency",
+            ["quasi_static_band_5", "quasi_static_band_1"],
+            executor="serial",
+            progress=False,
+        ).dataset
+
+    def cell(value: float) -> str:
+        if math.isnan(value):
+            return "< 0.001"
+        return "> 2" if math.isinf(value) else f"{value:.3g} ({2 * math.pi / value:.0f} s)"
+
+    lines = [
+        "### Breslin's question: where does the static stiffness stand for the operator?",
+        "",
+        f"{BAND_CASE} in its {float(np.linalg.norm(case.fluid.current_velocity(0.0))):g} m/s "
+        "current, varying its length (scope) and weight: the frequency "
+        "(rad/s, and its period) up to which the quasi-static stiffness is within 5 % of "
+        "the force operator (within 1 % in brackets). The departure is almost all "
+        "imaginary and grows in proportion to the frequency: it is the current's drag "
+        "damping, not the line's inertia, and it leaves the static stiffness good only "
+        "at slow-drift periods, well below the wave range.",
+        "",
+        "| length (m) | " + " | ".join(f"{m:g} kg/m" for m in BAND_MASSES) + " |",
+        "| --- |" + " --- |" * len(BAND_MASSES),
+    ]
+    five, one = data["quasi_static_band_5"].values, data["quasi_static_band_1"].values
+    for i, length in enumerate(BAND_LENGTHS):
+        row = [f"{cell(five[i, j])} [{cell(one[i, j])}]" for j in range(len(BAND_MASSES))]
+        lines.append(f"| {length:g} | " + " | ".join(row) + " |")
+    summary = {
+        "lengths_m": list(BAND_LENGTHS),
+        "masses_per_length_kg_m": list(BAND_MASSES),
+        "band_5_percent_rad_s": [[None if math.isnan(v) else v for v in r] for r in five.tolist()],
+        "band_1_percent_rad_s": [[None if math.isnan(v) else v for v in r] for r in one.tolist()],
+    }
+    return lines, summary

@@ -153,12 +153,16 @@ def _respond(case: Case, omega: np.ndarray, equilibrium: StaticsResult) -> Frequ
 def drag_linearisation(case: Case) -> str:
     """The drag linearisation a frequency response of ``case`` uses: its ``[frequency]
     drag``, with ``"auto"`` resolved to ``"equivalent"`` in still water (the Jacobian of a
-    quadratic drag about zero velocity is zero: no damping) and ``"jacobian"`` in a stream.
+    quadratic drag about zero velocity is zero: no damping) and ``"jacobian"`` in a stream
+    or for a line with no drag law at all.
     """
     name = case.frequency.drag
     if name != "auto":
         return name
-    return "equivalent" if line_of(case).stream.at_rest else "jacobian"
+    line = line_of(case)
+    dragged = any(section.drag is not None for section in line.sections)
+    # a line without a drag law has no damping to linearise either way
+    return "equivalent" if line.stream.at_rest and dragged else "jacobian"
 
 
 def _coupled_equivalent(cable, buoy, omega, settings, options) -> CableOperators:

@@ -166,11 +166,18 @@ _STABILITY["critical_length"] = Output(
 
 
 def _run_frequency(case, options):
+    """At the sweep's ``frequency`` option; without it over the case's own [frequency]
+    band (for the quasi-static band outputs)."""
     from ..frequency import frequency
 
     omega = options.get("frequency")
     if omega is None:
-        raise CaseError('frequency: give the frequency of the outputs, e.g. "0.84 rad/s"')
+        if case.frequency is None:
+            raise CaseError(
+                'frequency: give the frequency of the outputs, e.g. "0.84 rad/s" (or a '
+                "[frequency] band in the case, for the quasi-static band)"
+            )
+        return frequency(case)
     return frequency(case, omega=[angular_frequency(omega)])
 
 
@@ -179,6 +186,11 @@ _COMPONENTS = {"dX_dxdot": (0, 0), "dX_dzdot": (0, 1), "dZ_dxdot": (1, 0), "dZ_d
 
 def _operator(row: int, column: int, part: str):
     def read(result, options) -> float:
+        if result.omega.size != 1:
+            raise CaseError(
+                'frequency: the operators are read at one frequency: give options={"frequency":'
+                ' "0.84 rad/s"}'
+            )
         value = complex(result.velocity_operators[0, row, column])
         return {"real": value.real, "imag": value.imag, "abs": abs(value)}[part]
 
@@ -194,6 +206,26 @@ _FREQUENCY = {
     for name, (row, column) in _COMPONENTS.items()
     for part in ("real", "imag", "abs")
 }
+
+
+def _band(tolerance: float):
+    def read(result, options) -> float:
+        band = result.quasi_static_band(tolerance)
+        if band.below_range:
+            return math.nan  # not a failure of the point: the band starts below the range
+        return math.inf if band.beyond_range else band.omega
+
+    return read
+
+
+for _tolerance in (0.05, 0.01):
+    _FREQUENCY[f"quasi_static_band_{100 * _tolerance:g}"] = Output(
+        _band(_tolerance),
+        "rad/s",
+        f"highest frequency at which the static stiffness is within {100 * _tolerance:g} % "
+        "of the force operator (inf: beyond the case's band, NaN: below it); over the "
+        "case's own [frequency] band",
+    )
 
 
 # --- transient ---------------------------------------------------------------------------
