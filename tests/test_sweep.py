@@ -509,3 +509,25 @@ def test_quasi_static_band_outputs_are_the_results_own():
             executor="serial",
             progress=False,
         )
+
+
+def test_the_demos_answer_to_breslin_is_the_drag_damping():
+    """The demo says the chain's operators leave its static stiffness through the
+    current's drag damping: at low frequency K(omega) - K0 is imaginary (its real part,
+    the inertia and stiffness change, is below a tenth of it) and grows as omega (the
+    ratio between 0.01 and 0.02 rad/s is 2 within 1 %). The band grows with the weight
+    and shrinks with the length (the table's trends, checked on its corners)."""
+    from cablebody.commands.frequency_demo import quasi_static_band_sweep
+    from cablebody.io.embedded import embedded_case
+
+    case = embedded_case("chain_mooring_current")
+    result = cb.frequency(case, omega=[0.01, 0.02])
+    departure = result.impedance - result.cable.static_impedance[None]
+    imag = np.abs(departure.imag).max(axis=(1, 2))
+    real = np.abs(departure.real).max(axis=(1, 2))
+    assert np.all(real < 0.1 * imag)
+    assert imag[1] / imag[0] == pytest.approx(2.0, rel=0.01)
+    _, summary = quasi_static_band_sweep(case)
+    band = np.array(summary["band_5_percent"], float)
+    assert band[0, -1] > band[0, 0] and band[-1, -1] > band[-1, 0]  # heavier: wider
+    assert band[0, 0] > band[-1, 0] and band[0, -1] > band[-1, -1]  # longer: narrower

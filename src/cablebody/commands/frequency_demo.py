@@ -135,9 +135,10 @@ def quasi_static_band_sweep(case) -> tuple[list[str], dict[str, Any]]:
         row = [f"{cell(five[i, j])} [{cell(one[i, j])}]" for j in range(len(BAND_MASSES))]
         lines.append(f"| {length:g} | " + " | ".join(row) + " |")
     summary = {
-        "lengths_m": list(BAND_LENGTHS),
-        "masses_per_length_kg_m": list(BAND_MASSES),
-        "band_5_percent_rad_s": [[None if math.isnan(v) else v for v in r] for r in five.tolist()],
-        "band_1_percent_rad_s": [[None if math.isnan(v) else v for v in r] for r in one.tolist()],
+        "band_lengths": list(BAND_LENGTHS),
+        "band_masses_per_length": list(BAND_MASSES),
+        # rad/s, lengths by row, masses by column; None: below 0.001 rad/s
+        "band_5_percent": [[None if math.isnan(v) else v for v in r] for r in five.tolist()],
+        "band_1_percent": [[None if math.isnan(v) else v for v in r] for r in one.tolist()],
     }
     return lines, summary

@@ -42,6 +42,7 @@ DEMO_CASES: tuple[str, ...] = (
     "breslin_nylon_vertical",
     "buoy_catenary_mooring",
     "chain_catenary",
+    "chain_mooring_current",
     "chain_polyester_chain_mooring",
     "cross_current_tow",
     "delaurier_kite",

@@ -185,6 +185,10 @@ SUMMARY_UNITS = MappingProxyType(
         # frequency
         "omega": "rad/s",
         "quasi_static_stiffness": "N/m",
+        "band_lengths": "m",
+        "band_masses_per_length": "kg/m",
+        "band_5_percent": "rad/s",
+        "band_1_percent": "rad/s",
         "natural_frequencies": "rad/s",
         "heave_natural_frequency": "rad/s",
         "heave_sign_change": "rad/s",
