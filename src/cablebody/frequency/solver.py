@@ -86,7 +86,8 @@ def frequency(
     if case.configuration is Configuration.TOWED:
         raise NotApplicableError(
             "frequency: the force operators need an anchored bottom end ([ends] or [tether]);"
-            " a towed case has none"
+            " for a towed system's response to the towing point's motion use "
+            "cablebody.frequency.towed.towed_response(case, omega)"
         )
     try:
         check_linearisable(line_of(case))

@@ -174,7 +174,7 @@ class Transfer(ABC):
             raise LinearInputError(f"at must be one of {ENDS}, got {at!r}")
         self._check_moving_end(at)
         lam = np.atleast_1d(np.asarray(growth_rate, complex))
-        tension, angle = self._end_frame(at)
+        tension, angle = self.end_frame(at)
         if plane == "in-plane" and not tension > 0:
             raise LinearisationNotApplicable(
                 f"the {at} end has no tension (a free end): it has no impedance"
@@ -298,8 +298,8 @@ class Transfer(ABC):
                     "onto the line or into the end body"
                 )
 
-    def _end_frame(self, at: str) -> tuple[float, float]:
-        """The string tension (N) and angle (rad) of the equilibrium at the moving end."""
+    def end_frame(self, at: str) -> tuple[float, float]:
+        """The string tension (N) and angle (rad) of the equilibrium at an end."""
         line = self.equilibrium.line
         s_end, section = (line.length, len(line.sections) - 1) if at == "top" else (0.0, 0)
         _, z, tension, angle = self.equilibrium.result.at(s_end)[:, 0]

@@ -97,7 +97,17 @@ class EndResponse:
         """
         m = len(self.growth_rate)
         d = np.broadcast_to(np.asarray(end_displacement, complex), (m, self.displacement.shape[1]))
-        coefficients = np.linalg.solve(self.displacement, d[..., None])[..., 0]
+        return self.states_of(np.linalg.solve(self.displacement, d[..., None])[..., 0])
+
+    def states_of(self, coefficients) -> np.ndarray:
+        """The state along the cable for coefficients of the moving end's basis (the
+        columns of :attr:`displacement` and :attr:`force`), shape (m, k), as
+        :meth:`states`; it holds where the displacement basis is singular too, and it
+        gives the state at the fixed end (the force there)."""
+        m = len(self.growth_rate)
+        coefficients = np.broadcast_to(
+            np.asarray(coefficients, complex), (m, self.displacement.shape[2])
+        )
         p = len(self.arc_length)
         out = np.empty((m, p, self.bases.shape[2]), complex)
         # Back from the moving end: basis_raw[j] = basis[j] R[j] with basis_raw[j] the

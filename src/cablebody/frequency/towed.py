@@ -1,0 +1,157 @@
+r"""A towed system's response to the towing point's motion (surge and heave).
+
+The stability analysis closes the towed body's equations ``B(lambda) q = G^T dF`` with the
+cable's response at the body while the towing point is held (DeLaurier; the
+characteristic function of :mod:`cablebody.stability.characteristic`). A harmonic motion
+``u e^{i omega t}`` of the towing point (in the frame moving with the ship's mean
+velocity, in which the equilibrium is steady) is the same system with the top no longer
+held. Its solutions along the cable are spanned by two pairs (:class:`EndResponse`):
+
+* ``c``: the towing point held, the body's end free (``at = "bottom"``): at the body the
+  displacement ``D_b c`` and force ``F_b c``, at the top the force of their fixed end;
+* ``d``: the body's end held, the top free (``at = "top"``): at the top ``D_t d`` and
+  ``F_t d``, at the body the force of their fixed end ``F_h d`` (and no displacement).
+
+With the body's coordinates ``q = (d_x, d_z, w_y)`` (mass centre and pitch) the
+conditions are
+
+.. math::
+
+    B q - G^T (F_b c + F_h d) = 0, \qquad G q - D_b c = 0, \qquad D_t d = u,
+
+seven equations in the seven unknowns, solved for ``u`` along ``x`` and along ``z``. The
+transfer functions follow: the body's motion per unit top motion, the force of the cable
+on the towing point, the tension perturbations at both ends. As ``omega -> 0`` the system
+translates with the towing point (the stream is uniform), and its first-order departure
+is that of the statics with the tow speed changed by the surge velocity
+(``tests/test_frequency_towed.py``). Theory: docs/theory/frequency.md section 6.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .._frozen import freeze_arrays
+
+if TYPE_CHECKING:
+    from ..case import Case
+    from ..statics.result import StaticsResult
+
+__all__ = ["TowedResponse", "towed_response", "towed_system"]
+
+
+@dataclass(frozen=True)
+class TowedResponse:
+    """Transfer functions of a towed system from the towing point's motion.
+
+    Columns are the top motion: surge (x) and heave (z), per metre of displacement.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (n,), rad/s
+    body_motion : ndarray, shape (n, 3, 2), complex
+        The body's mass-centre surge and heave (m/m) and pitch (rad/m).
+    top_force : ndarray, shape (n, 2, 2), complex, N/m
+        The force of the cable on the towing point (x, z).
+    top_tension, body_tension : ndarray, shape (n, 2), complex, N/m
+        The tension perturbation at the towing point and at the body.
+    """
+
+    omega: np.ndarray
+    body_motion: np.ndarray
+    top_force: np.ndarray
+    top_tension: np.ndarray
+    body_tension: np.ndarray
+
+    def __post_init__(self):
+        freeze_arrays(self)
+
+
+def _rotation(angle: float) -> np.ndarray:
+    return np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+
+
+def _fixed_end_force(response, transfer, coefficients, end: str) -> np.ndarray:
+    """The force (global, N) at the *fixed* end of ``response`` for each unit coefficient,
+    with the sign convention of an end response there (force on that end's support)."""
+    tension, angle = transfer.end_frame(end)
+    index = 0 if end == "bottom" else -1
+    sign = 1.0 if end == "bottom" else -1.0
+    k = coefficients.shape[-1]
+    out = np.empty((len(response.growth_rate), 2, k), complex)
+    for j in range(k):
+        state = response.states_of(coefficients[:, :, j])[:, index, :]  # (m, 4) physical
+        local = np.stack([state[:, 2], tension * state[:, 3]], axis=-1)
+        out[:, :, j] = sign * local @ _rotation(angle).T
+    return out
+
+
+def towed_system(problem, transfer, lam: np.ndarray):
+    """The 7 x 7 matrix of the forced towed system at growth rates ``lam`` (unknowns
+    ``q, c, d``; rows: the body, the attachment, the top), and the end responses it is
+    made of. With the top held (``u = 0``) it is singular exactly at the stability
+    roots."""
+    body = problem.body.family("longitudinal")
+    at_body = transfer.end_response(lam, at="bottom", plane="in-plane")  # top held
+    at_top = transfer.end_response(lam, at="top", plane="in-plane")  # body end held
+    m, k = lam.size, 2
+    unit = np.broadcast_to(np.eye(k, dtype=complex), (m, k, k))
+    held_body_force = _fixed_end_force(at_top, transfer, unit, "bottom")  # F_h
+    held_top_force = _fixed_end_force(at_body, transfer, unit, "top")
+    b, g = body.matrix(lam), body.attachment  # (m, 3, 3), (2, 3)
+    system = np.zeros((m, 7, 7), complex)
+    system[:, :3, :3] = b
+    system[:, :3, 3:5] = -np.einsum("ji,mjk->mik", g, at_body.force)
+    system[:, :3, 5:7] = -np.einsum("ji,mjk->mik", g, held_body_force)
+    system[:, 3:5, :3] = g
+    system[:, 3:5, 3:5] = -at_body.displacement
+    system[:, 5:7, 5:7] = at_top.displacement
+    return system, (at_body, at_top, held_body_force, held_top_force)
+
+
+def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) -> TowedResponse:
+    """The towed system's transfer functions from the towing point's surge and heave.
+
+    Parameters
+    ----------
+    case : Case
+        A towed case whose ``[body]`` has rigid-body data (as the stability analysis
+        needs); its ``[stability]`` settings choose the cable's transfer.
+    omega : array_like, rad/s
+    equilibrium : StaticsResult, optional
+
+    Raises
+    ------
+    StabilityInputError
+        Without the body's rigid-body data, or a line the linearised cable does not
+        model.
+    """
+    from ..stability.problem import StabilityProblem
+
+    omega = np.atleast_1d(np.asarray(omega, float))
+    problem = StabilityProblem.from_case(case, equilibrium)
+    transfer = problem.transfer()
+    system, parts = towed_system(problem, transfer, 1j * omega)
+    rhs = np.zeros((omega.size, 7, 2), complex)
+    rhs[:, 5:7, :] = np.eye(2)
+    # row scaling: the body's rows are forces, the others displacements
+    scale = 1.0 / np.maximum(np.abs(system).max(axis=2, keepdims=True), 1e-300)
+    solution = np.linalg.solve(system * scale, rhs * scale)
+    at_body, at_top, held_body_force, held_top_force = parts
+    q, c, d = solution[:, :3], solution[:, 3:5], solution[:, 5:7]
+    top_force = held_top_force @ c + at_top.force @ d
+    body_force = at_body.force @ c + held_body_force @ d
+    _, top_angle = transfer.end_frame("top")
+    _, bottom_angle = transfer.end_frame("bottom")
+    top_tangent = np.array([np.cos(top_angle), np.sin(top_angle)])
+    bottom_tangent = np.array([np.cos(bottom_angle), np.sin(bottom_angle)])
+    return TowedResponse(
+        omega=omega,
+        body_motion=q,
+        top_force=top_force,
+        top_tension=-np.einsum("a,mab->mb", top_tangent, top_force),
+        body_tension=np.einsum("a,mab->mb", bottom_tangent, body_force),
+    )

@@ -1,0 +1,98 @@
+"""A towed system driven by the towing point's surge and heave (issue 12 item 2):
+``cablebody.frequency.towed.towed_response`` against the towed statics."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+import cablebody as cb
+from cablebody.frequency.towed import towed_response
+
+from conftest import EXAMPLES
+
+OMEGA = 1e-4  # rad/s: the quasi-static limit (the O(omega^2) departure is ~1e-5 here)
+
+
+def _towed_sphere_like():
+    """examples/towed_body_stability.toml with a body whose forces do not depend on its
+    attitude (no lift slope, attachment at the mass centre), as the towed statics models
+    it: drag C_D = 0.3 along the relative velocity (C_X_u = -2 C_D, C_Z_alpha = -C_D in
+    wind axes). The exact (Magnus) transfer along the cable, not DeLaurier's segments."""
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml")
+    return case.replace(
+        {
+            "body.attachment": 0.0,
+            "body.derivatives.C_X_alpha": 0.0,
+            "body.derivatives.C_Z_alpha": -0.3,
+            "body.derivatives.C_Z_q": 0.0,
+            "body.derivatives.C_Z_alphadot": 0.0,
+            "stability.method": "magnus",
+        }
+    )
+
+
+def test_slow_motion_translates_the_system():
+    """As omega -> 0 the whole system follows the towing point (a uniform stream has no
+    preferred place): the body's mass centre moves with it, does not pitch, and the top
+    force does not change. The departures are i omega times rates of the statics (the
+    next test), up to 70 s here: 1e-2 at 1e-4 rad/s."""
+    case = _towed_sphere_like()
+    response = towed_response(case, [OMEGA])
+    motion = response.body_motion[0]
+    np.testing.assert_allclose(motion[:2, :], np.eye(2), atol=1e-2)
+    assert np.all(np.abs(motion[2]) < 1e-2)
+    assert np.all(np.abs(response.top_force[0]) < 1e-2 * cb.statics(case).top_tension)
+
+
+def test_slow_surge_is_the_statics_at_the_changed_speed():
+    """A slow surge u of the towing point is a tow speed changed by its velocity i omega
+    u: the tension perturbations at both ends, the body's depth and its trail per unit
+    surge velocity equal the derivatives of the towed statics with the tow speed
+    (central differences, h = 1e-3 U: 1e-7). 1e-4: the remaining O(omega) terms."""
+    case = _towed_sphere_like()
+    response = towed_response(case, [OMEGA])
+    speed = case.tow.initial_speed
+    h = 1e-3 * speed
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        up, down = (cb.statics(case.replace({"tow.speed": speed + s * h})) for s in (1, -1))
+
+    def rate(key):
+        return (up.summary()[key] - down.summary()[key]) / (2 * h)
+
+    velocity = 1j * OMEGA
+    assert (response.top_tension[0, 0] / velocity).real == pytest.approx(
+        rate("top_tension"), rel=1e-4
+    )
+    assert (response.body_tension[0, 0] / velocity).real == pytest.approx(
+        rate("bottom_tension"), rel=1e-4
+    )
+    # the body sits at -depth and -layback from the towing point (it trails in -x)
+    assert (response.body_motion[0, 1, 0] / velocity).real == pytest.approx(
+        -rate("depth"), rel=1e-4
+    )
+    trail = (response.body_motion[0, 0, 0] - 1) / velocity
+    assert trail.real == pytest.approx(-rate("layback"), rel=1e-4)
+
+
+def test_the_forced_system_is_singular_at_the_stability_roots():
+    """With the towing point held the forced system is the stability's: its smallest
+    singular value (rows scaled to unit size) at each longitudinal root of cb.stability
+    is below 1e-8 of its value half a root's distance away (the roots are polished to
+    1e-13 of the region)."""
+    from cablebody.frequency.towed import towed_system
+    from cablebody.stability.problem import StabilityProblem
+
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml")
+    problem = StabilityProblem.from_case(case)
+    roots = np.array([r.growth_rate for r in cb.stability(case, modes=False).longitudinal][:6])
+    spacing = np.min(np.abs(np.diff(np.sort_complex(roots))))
+    system, _ = towed_system(
+        problem, problem.transfer(), np.concatenate([roots, roots + 0.5 * spacing])
+    )
+    system = system / np.abs(system).max(axis=2, keepdims=True)
+    smallest = np.linalg.svd(system, compute_uv=False)[:, -1]
+    assert np.all(smallest[: roots.size] < 1e-8 * smallest[roots.size :])
