@@ -96,3 +96,40 @@ def test_the_forced_system_is_singular_at_the_stability_roots():
     system = system / np.abs(system).max(axis=2, keepdims=True)
     smallest = np.linalg.svd(system, compute_uv=False)[:, -1]
     assert np.all(smallest[: roots.size] < 1e-8 * smallest[roots.size :])
+
+
+def test_cb_frequency_and_the_command_give_the_towed_response(tmp_path):
+    """cb.frequency on a towed case is towed_response (bit for bit); the command prints
+    its JSON; with [waves] and the ship's [rao] a unit heave RAO gives the towing point
+    the sea's own significant amplitude Hs/2 (1e-3: the grid's quadrature)."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from cablebody.cli import app
+
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml").replace(
+        {"frequency": {"range": ["0.1 rad/s", "2 rad/s"], "count": 5}}
+    )
+    result = cb.frequency(case)
+    direct = towed_response(case, result.omega)
+    np.testing.assert_array_equal(result.top_tension, direct.top_tension)
+    path = tmp_path / "towed.toml"
+    text = (EXAMPLES / "towed_body_stability.toml").read_text()
+    path.write_text(text + '\n[frequency]\nrange = ["0.1 rad/s", "2 rad/s"]\ncount = 5\n')
+    done = CliRunner().invoke(app, ["frequency", str(path), "--json"])
+    assert done.exit_code == 0, done.output
+    summary = json.loads(done.stdout)
+    assert summary["configuration"] == "towed"
+    first = summary["frequencies"][0]["top_tension_per_x"]
+    assert complex(first["real"], first["imag"]) == pytest.approx(result.top_tension[0, 0])
+    sea = case.replace(
+        {
+            "waves": {"spectrum": "jonswap", "hs": "2 m", "tp": "10 s", "points": 200},
+            "rao": {"frequency": ["0.05 rad/s", "10 rad/s"], "heave": {"amplitude": [1, 1]}},
+        }
+    )
+    statistics = cb.frequency(sea).sea.statistics
+    assert statistics["top_heave"].significant == pytest.approx(1.0, rel=1e-3)
+    assert statistics["body_heave"].significant > 0
+    assert statistics["body_tension"].significant > 0

@@ -27,13 +27,17 @@ from .common import (
 if TYPE_CHECKING:
     from ..frequency.result import FrequencyResult
     from ..frequency.sea import SeaStateResponse
+    from ..frequency.towed import TowedResponse
 
 __all__ = ["command", "format_summary", "write_plots"]
 
 
-def format_summary(result: FrequencyResult, source: str | Path) -> str:
+def format_summary(result: FrequencyResult | TowedResponse, source: str | Path) -> str:
     """The readable summary printed by ``cablebody frequency`` (no newline at the end)."""
     import numpy as np
+
+    if not hasattr(result, "cable"):
+        return _towed_summary(result, source)
 
     omega = result.omega
     operators = result.velocity_operators
@@ -70,6 +74,28 @@ def format_summary(result: FrequencyResult, source: str | Path) -> str:
     return "\n".join(lines)
 
 
+def _towed_summary(result: TowedResponse, source: str | Path) -> str:
+    """The towed system's transfer functions from the towing point's surge and heave."""
+    import numpy as np
+
+    omega = result.omega
+    lines = [
+        f"{source}: towed system driven by the towing point, {omega.size} frequencies, "
+        f"{omega[0]:.4g} to {omega[-1]:.4g} rad/s (amplitudes per metre of surge / heave)",
+        "  omega (rad/s)  body heave/x  body heave/z   top T/x (N/m)   top T/z (N/m)",
+    ]
+    shown = np.unique(np.linspace(0, omega.size - 1, min(omega.size, 8)).round().astype(int))
+    for i in shown:
+        lines.append(
+            f"  {omega[i]:13.5g}{abs(result.body_motion[i, 1, 0]):14.5g}"
+            f"{abs(result.body_motion[i, 1, 1]):14.5g}{abs(result.top_tension[i, 0]):16.5g}"
+            f"{abs(result.top_tension[i, 1]):16.5g}"
+        )
+    if result.sea is not None:
+        lines.extend(_sea_lines(result.sea))
+    return "\n".join(lines)
+
+
 def _sea_lines(sea: SeaStateResponse) -> list[str]:
     """The sea-state block of the summary: one line per response."""
     from ..frequency.sea import UNITS
@@ -99,6 +125,12 @@ def write_plots(result: FrequencyResult, plot: PlotTarget) -> list[Path]:
     the RAOs, one file each (``<case>_<kind>.png``); returns the paths."""
     from ..plotting.frequency import frequency_plot_kinds
 
+    if not hasattr(result, "cable"):  # a towed system: one figure
+        figure = new_figure((7, 5))
+        result.plot(ax=figure)
+        path = plot.file("towed_response")
+        figure.savefig(path, dpi=110)
+        return [path]
     written = []
     for kind in frequency_plot_kinds(result):
         figure = new_figure((7, 6))
@@ -134,7 +166,8 @@ def command(
     out: NetcdfOption = None,
 ) -> None:
     """Frequency response of the cable in CASE (its [frequency] section): Breslin's
-    force operators and, with a [buoy], the buoy's RAOs and natural frequencies."""
+    force operators and, with a [buoy], the buoy's RAOs and natural frequencies; for a
+    towed case, the transfer functions from the towing point's surge and heave."""
     target = check_plot_target(plot, case_file, figures=None)
     check_output_file(out)
     case = load_case_or_fail(case_file)

@@ -9,7 +9,8 @@ from the frequency response computed on the sea's own frequency grid
   amplitude (Breslin's coupled buoy, eqs 85-90);
 * without one, with an ``[rao]``: the top end follows the vessel, so the top tension per
   wave amplitude is the line's dynamic top tension per unit top displacement times the
-  vessel's RAO, and the top end's surge and heave are the RAO itself.
+  vessel's RAO, and the top end's surge and heave are the RAO itself; for a towed system
+  (:mod:`.towed`) also the towed body's surge and heave and the tension at the body.
 
 The statistics are the narrow-band ones of :func:`cablebody.waves.response_statistics`
 (significant amplitude, zero up-crossing period, most probable maximum over the sea
@@ -28,6 +29,7 @@ from .._frozen import freeze_arrays
 from ..bodies.buoy import VectorTable
 from ..errors import NotApplicableError
 from ..waves import RAO, ResponseStatistics, WaveSpectrum, energy_outside, response_statistics
+from .towed import TowedResponse
 
 if TYPE_CHECKING:
     from .result import FrequencyResult
@@ -47,6 +49,9 @@ UNITS = {
     "top_surge": "m",
     "top_heave": "m",
     "top_tension": "N",
+    "body_surge": "m",
+    "body_heave": "m",
+    "body_tension": "N",
 }
 
 
@@ -107,8 +112,8 @@ class SeaStateResponse:
         }
 
 
-def _transfers(result: FrequencyResult, rao: RAO | None) -> dict[str, np.ndarray]:
-    if result.buoy is not None:
+def _transfers(result: FrequencyResult | TowedResponse, rao: RAO | None) -> dict[str, np.ndarray]:
+    if getattr(result, "buoy", None) is not None:
         return {
             "surge": result.buoy.rao[:, 0],
             "heave": result.buoy.rao[:, 1],
@@ -126,11 +131,15 @@ def _transfers(result: FrequencyResult, rao: RAO | None) -> dict[str, np.ndarray
             "sway is not modelled there"
         )
     in_plane = motion[:, [0, 2]]
-    return {
-        "top_surge": in_plane[:, 0],
-        "top_heave": in_plane[:, 1],
-        "top_tension": np.einsum("nm,nm->n", result.cable.top_tension, in_plane),
-    }
+    out = {"top_surge": in_plane[:, 0], "top_heave": in_plane[:, 1]}
+    if isinstance(result, TowedResponse):
+        out["body_surge"] = np.einsum("nm,nm->n", result.body_motion[:, 0], in_plane)
+        out["body_heave"] = np.einsum("nm,nm->n", result.body_motion[:, 1], in_plane)
+        out["body_tension"] = np.einsum("nm,nm->n", result.body_tension, in_plane)
+        out["top_tension"] = np.einsum("nm,nm->n", result.top_tension, in_plane)
+    else:
+        out["top_tension"] = np.einsum("nm,nm->n", result.cable.top_tension, in_plane)
+    return out
 
 
 def _check_covers(spectrum: WaveSpectrum, table, field: str, beyond: str) -> None:
@@ -165,10 +174,11 @@ def sea_state_response(
         No buoy and no RAO; an RAO with sway; an RAO, or a buoy's tabulated excitation,
         whose table leaves more than 1 % of the sea's variance outside it.
     """
-    if result.buoy is None and rao is not None:
+    buoy_response = getattr(result, "buoy", None)
+    if buoy_response is None and rao is not None:
         _check_covers(spectrum, rao.frequency, "rao.frequency", "the RAO is zero")
     buoy = result.case.buoy
-    if result.buoy is not None and isinstance(buoy.excitation, VectorTable):
+    if buoy_response is not None and isinstance(buoy.excitation, VectorTable):
         _check_covers(spectrum, buoy.excitation.omega, "buoy.excitation.omega", "it is held")
     transfer = _transfers(result, rao)
     statistics = {

@@ -19,6 +19,7 @@ from .coupling import buoy_response, natural_frequencies
 from .operators import CableOperators, cable_operators
 from .result import FrequencyResult
 from .sea import sea_state_response
+from .towed import TowedResponse, towed_response
 
 __all__ = ["drag_linearisation", "frequency"]
 
@@ -57,7 +58,7 @@ def frequency(
     CaseError
         No frequencies, or a bad setting.
     NotApplicableError
-        A towed case, a buoy on a configuration other than ``[ends]``, a non-planar
+        A buoy on a configuration other than ``[ends]``, a non-planar
         case, a mid-line body with rigid-body data, or an attachment on the top end.
     StaticsError, LinearisationError
         When the equilibrium or the linearised cable has no answer.
@@ -84,11 +85,7 @@ def frequency(
     if case.buoy is not None and case.configuration is not Configuration.TWO_POINT:
         raise NotApplicableError("buoy: a [buoy] is moored by a line between [ends] (its fairlead)")
     if case.configuration is Configuration.TOWED:
-        raise NotApplicableError(
-            "frequency: the force operators need an anchored bottom end ([ends] or [tether]);"
-            " for a towed system's response to the towing point's motion use "
-            "cablebody.frequency.towed.towed_response(case, omega)"
-        )
+        return _towed(case, omega, equilibrium)
     try:
         check_linearisable(line_of(case))
     except NotApplicableError as error:
@@ -101,6 +98,17 @@ def frequency(
     on_sea = result if np.array_equal(sea_omega, omega) else _respond(case, sea_omega, equilibrium)
     sea = sea_state_response(on_sea, case.waves, case.rao)
     return dataclasses.replace(result, sea=sea)
+
+
+def _towed(case: Case, omega: np.ndarray, equilibrium: StaticsResult | None) -> TowedResponse:
+    """A towed system's transfer functions from its towing point's motion and, with
+    ``[waves]`` and ``[rao]``, its responses in that sea."""
+    equilibrium = check_equilibrium(case, equilibrium) or statics(case)
+    result = towed_response(case, omega, equilibrium)
+    if case.waves is None:
+        return result
+    on_sea = towed_response(case, case.waves.grid(case.waves.points), equilibrium)
+    return dataclasses.replace(result, sea=sea_state_response(on_sea, case.waves, case.rao))
 
 
 def _respond(case: Case, omega: np.ndarray, equilibrium: StaticsResult) -> FrequencyResult:

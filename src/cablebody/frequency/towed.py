@@ -30,7 +30,7 @@ is that of the statics with the tow speed changed by the surge velocity
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -39,8 +39,23 @@ from .._frozen import freeze_arrays
 if TYPE_CHECKING:
     from ..case import Case
     from ..statics.result import StaticsResult
+    from .sea import SeaStateResponse
 
 __all__ = ["TowedResponse", "towed_response", "towed_system"]
+
+
+def _complex(value) -> dict[str, float]:
+    return {"real": float(np.real(value)), "imag": float(np.imag(value))}
+
+
+#: Units of the transfer functions (per metre of the towing point's motion).
+UNITS = {
+    "omega": "rad/s",
+    "body_motion": "m/m (surge, heave), rad/m (pitch)",
+    "top_force": "N/m (force of the cable on the towing point)",
+    "top_tension": "N/m",
+    "body_tension": "N/m",
+}
 
 
 @dataclass(frozen=True)
@@ -51,6 +66,8 @@ class TowedResponse:
 
     Attributes
     ----------
+    case : Case
+    equilibrium : StaticsResult
     omega : ndarray, shape (n,), rad/s
     body_motion : ndarray, shape (n, 3, 2), complex
         The body's mass-centre surge and heave (m/m) and pitch (rad/m).
@@ -58,16 +75,77 @@ class TowedResponse:
         The force of the cable on the towing point (x, z).
     top_tension, body_tension : ndarray, shape (n, 2), complex, N/m
         The tension perturbation at the towing point and at the body.
+    sea : SeaStateResponse or None
+        With ``[waves]`` and the ship's ``[rao]``: the responses in that sea.
     """
 
+    case: Case
+    equilibrium: StaticsResult
     omega: np.ndarray
     body_motion: np.ndarray
     top_force: np.ndarray
     top_tension: np.ndarray
     body_tension: np.ndarray
+    sea: SeaStateResponse | None = None
 
     def __post_init__(self):
         freeze_arrays(self)
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON of ``cablebody frequency --json`` for a towed case: per frequency the
+        transfer functions per metre of the towing point's surge (``_per_x``) and heave
+        (``_per_z``), complex as ``{"real", "imag"}``."""
+        entries = []
+        for i, omega in enumerate(self.omega):
+            entry: dict[str, Any] = {"omega": float(omega)}
+            for j, motion in enumerate(("x", "z")):
+                for k, name in enumerate(("surge", "heave", "pitch")):
+                    entry[f"body_{name}_per_{motion}"] = _complex(self.body_motion[i, k, j])
+                entry[f"top_tension_per_{motion}"] = _complex(self.top_tension[i, j])
+                entry[f"body_tension_per_{motion}"] = _complex(self.body_tension[i, j])
+            entries.append(entry)
+        out: dict[str, Any] = {"configuration": "towed", "units": UNITS, "frequencies": entries}
+        if self.sea is not None:
+            out["sea_state"] = self.sea.summary()
+        return out
+
+    def _repr_html_(self) -> str:
+        from ..io.html import to_html
+
+        return to_html(self)
+
+    def to_dataset(self):
+        """An :class:`xarray.Dataset` over ``omega`` and ``motion`` (x, z), complex."""
+        import xarray as xr
+
+        motion = ["x", "z"]
+        return xr.Dataset(
+            {
+                "body_surge": (("omega", "motion"), self.body_motion[:, 0]),
+                "body_heave": (("omega", "motion"), self.body_motion[:, 1]),
+                "body_pitch": (("omega", "motion"), self.body_motion[:, 2]),
+                "top_force_x": (("omega", "motion"), self.top_force[:, 0]),
+                "top_force_z": (("omega", "motion"), self.top_force[:, 1]),
+                "top_tension": (("omega", "motion"), self.top_tension),
+                "body_tension": (("omega", "motion"), self.body_tension),
+            },
+            coords={"omega": self.omega, "motion": motion},
+            attrs={"title": "cablebody towed frequency response", "units": str(UNITS)},
+        )
+
+    def plot(self, ax=None):
+        """Amplitudes against frequency: the body's heave and the top tension per metre
+        of the towing point's surge and heave. Returns the Axes."""
+        from ..plotting._axes import single_axes
+
+        ax = single_axes(ax)
+        for j, motion in enumerate(("surge", "heave")):
+            label = f"body heave / {motion}"
+            ax.semilogy(self.omega, np.abs(self.body_motion[:, 1, j]), label=label)
+        ax.set_xlabel("omega (rad/s)")
+        ax.set_ylabel("m/m")
+        ax.legend()
+        return ax
 
 
 def _rotation(angle: float) -> np.ndarray:
@@ -149,6 +227,8 @@ def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) 
     top_tangent = np.array([np.cos(top_angle), np.sin(top_angle)])
     bottom_tangent = np.array([np.cos(bottom_angle), np.sin(bottom_angle)])
     return TowedResponse(
+        case=case,
+        equilibrium=problem.equilibrium,
         omega=omega,
         body_motion=q,
         top_force=top_force,
