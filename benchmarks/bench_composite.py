@@ -10,7 +10,9 @@ drops its lines' friction coefficients, tests/test_moorpy_composite.py).
 MoorPy is a System of three lines joined at two free points (the clump a point mass with
 volume), first guess on the chord, solved by ``System.solveEquilibrium(tol)``, ``tol``
 an absolute tolerance on the point positions (m). cablebody is ``cb.statics(case)`` at
-``[statics] rtol``. In one run:
+``[statics] rtol``: in still water the piecewise elastic catenary, solved to round-off
+whatever the rtol (``statics/composite.py``); the shooting (``method = "shooting"``, the
+line's equations integrated) is timed beside it, outside the ratios. In one run:
 
 1. a converged reference: cablebody at ``rtol = 1e-13`` (and MoorPy at ``tol = 1e-10`` m,
    whose difference from it is printed);
@@ -164,11 +166,14 @@ def main() -> None:
 
     print("\n| code | setting | per solve best / median (ms) | force error | position error |")
     print("| --- | --- | ---: | ---: | ---: |")
-    tuned = {rtol: case.replace({"statics.rtol": rtol}) for rtol in (1e-4, 1e-6, 1e-8, 1e-11)}
+    tuned = {rtol: case.replace({"statics.rtol": rtol}) for rtol in (1e-4, 1e-8, 1e-11)}
     rows = [
         measured("cablebody", rtol, lambda c=c: cb.statics(c), cablebody_answer, reference)
         for rtol, c in tuned.items()
     ]
+    shooting = {rtol: c.replace({"statics.method": "shooting"}) for rtol, c in tuned.items()}
+    for rtol, c in shooting.items():  # the integration, not in the ratios below
+        measured("shooting", rtol, lambda c=c: cb.statics(c), cablebody_answer, reference)
     system = moorpy_system()
     rows += [
         measured(
@@ -203,7 +208,7 @@ def measured(code: str, setting: float, solve, answer, reference) -> tuple:
     """Time ``solve``, print its row; ``(code, setting, median s, force error)``."""
     best, median = timings(solve)
     force, position = errors(answer(solve()), reference)
-    unit = "rtol" if code == "cablebody" else "tol (m)"
+    unit = "tol (m)" if code == "MoorPy" else "rtol"
     print(
         f"| {code} | {unit} {setting:g} | {best * 1e3:.2f} / {median * 1e3:.2f} | "
         f"{force:.1e} | {position:.1e} |"

@@ -28,6 +28,11 @@ if os.environ.get("CI"):
 # The published reference numbers: package data, read by the demo report too (one copy).
 DATA = Path(__file__).parent.parent / "src" / "cablebody" / "data" / "reference"
 EXAMPLES = Path(__file__).parent.parent / "examples"
+#: The example case files of one line (sweep files and systems of several lines,
+#: ``system_*.toml``, checked by tests/test_sweep*.py and tests/test_system*.py, left out).
+CASE_FILES = sorted(
+    p for p in EXAMPLES.glob("*.toml") if not p.name.startswith(("sweep_", "system_"))
+)
 
 
 @pytest.fixture(scope="session")

@@ -33,10 +33,10 @@ from cablebody.cli import app
 from cablebody.io.statics import statics_summary
 from cablebody.line import body_force
 
-from conftest import EXAMPLES
+from conftest import CASE_FILES, EXAMPLES
 
 # Sweep files (examples/sweep_*.toml) are not cases: tests/test_sweep.py checks them.
-EXAMPLE_FILES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("sweep_"))
+EXAMPLE_FILES = CASE_FILES
 # The stationary Hopland cases (the manoeuvres, hopland_*_{linear,parabolic}.toml, are
 # checked by tests/test_transient_validation.py; here only their statics runs).
 HOPLAND_FILES = [p for p in EXAMPLE_FILES if re.fullmatch(r"hopland_(LA|HA)_[0-9.]+\.toml", p.name)]

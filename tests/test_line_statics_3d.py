@@ -435,9 +435,13 @@ def assert_balanced(result, rtol: float = RTOL):
     for load in line.attachments:
         below, above = force_below(result, load.at), force_above(result, load.at)
         where = result.shape([load.at])
-        P = load.force(line.density, line.gravity, relative_stream(case, where[2])[0])
+        grounded = on_seabed(result, load.at)
+        # No current acts on the grounded part (docs/theory/statics.md, 6.5 and 8.5): an
+        # attachment resting there carries its weight alone.
+        stream = np.zeros(3) if grounded else relative_stream(case, where[2])[0]
+        P = load.force(line.density, line.gravity, stream)
         scale = np.linalg.norm(below) + np.linalg.norm(above) + np.linalg.norm(P)
-        if on_seabed(result, load.at):
+        if grounded:
             assert_held_by_seabed(result, load, P + above - below, rtol * scale)
         else:
             np.testing.assert_allclose(

@@ -215,8 +215,87 @@ SMALL_LOADS_ON_A_HEAVY_LINE = {
 }
 
 
+# Found by a local run (5 of 44 random lines in a current): a light section (6.1 N/m)
+# under 20 m of a heavy one (1203 N/m), in a current nearly along the line's plane, balanced
+# only to 1.2e-9 of its loads at statics.rtol = 1e-11, on a piece that ends where the
+# tangent crosses the stream (``v . t = 0``: the drag law's ``|v_t| v_t`` is only C1 there).
+# The integrator stepped across that kink (and across a current table's levels it stopped
+# at the event by its step's interpolant): restarting it at every kink, and retaking the
+# step that found an event up to the event exactly, balances it to 2e-12.
+LIGHT_SECTION_ACROSS_A_KINK = {
+    "fluid": {"density": RHO, "gravity": G, "current": {"speed": 0.41602, "heading": -2.85886}},
+    "cable": {
+        "sections": [
+            {
+                "length": 256.248,
+                "diameter": 0.066907,
+                "mass_per_length": 4.223412,
+                "weight_in_water": 6.078619,
+                "drag": LAWS[0],
+                "axial_stiffness": 9.75285e9,
+            },
+            {
+                "length": 20.0,
+                "diameter": 0.051561,
+                "mass_per_length": 124.75914,
+                "weight_in_water": 1202.8919,
+                "drag": LAWS[0],
+                "axial_stiffness": 2.6831e9,
+            },
+        ],
+        "attachments": [],
+    },
+    "ends": {"anchor": [0.0, 0.0, -2000.0], "fairlead": [85.05005, 1e-9, -2000.0]},
+}
+
+
+# Found by a local run: a small body (net weight 50 N) resting on the slack grounded part
+# of a line, in a current. The model has no current on the grounded part (its drag, 54 N,
+# would exceed the friction 0.44 x 50 N); the balance check now reads the model so.
+BODY_RESTING_IN_A_CURRENT = {
+    "fluid": {"density": RHO, "gravity": G, "current": {"speed": 0.51348, "heading": 0.0}},
+    "cable": {
+        "sections": [
+            {
+                "length": 259.062,
+                "diameter": 0.036139,
+                "mass_per_length": 95.865126,
+                "weight_in_water": 930.12268,
+                "drag": LAWS[2],
+            },
+            {
+                "length": 275.715,
+                "diameter": 0.128008,
+                "mass_per_length": 13.700920,
+                "weight_in_water": 5.0,
+                "drag": LAWS[1],
+            },
+            {
+                "length": 199.834,
+                "diameter": 0.076421,
+                "mass_per_length": 5.211216,
+                "weight_in_water": 5.0,
+                "drag": LAWS[1],
+            },
+        ],
+        "attachments": [attachment("body", 146.922, 100.0)],
+    },
+    "ends": {"anchor": [0.0, 0.0, -2000.0], "fairlead": [338.7313, 25.9367, -1860.3525]},
+    "seabed": {"friction": 0.435467},
+}
+
+
+def test_light_section_is_balanced_across_a_kink_of_the_drag():
+    """The regression of :data:`LIGHT_SECTION_ACROSS_A_KINK`: every piece, cut at the
+    kinks, balanced to 1e-9 of its loads."""
+    result = cb.statics(cb.Case.model_validate(LIGHT_SECTION_ACROSS_A_KINK))
+    assert_balanced(result)
+
+
 @PROPERTY
 @example(data=SMALL_LOADS_ON_A_HEAVY_LINE)
+@example(data=LIGHT_SECTION_ACROSS_A_KINK)
+@example(data=BODY_RESTING_IN_A_CURRENT)
 @given(data=composite_lines())
 def test_random_composite_line(data):
     check(data)

@@ -25,7 +25,7 @@ from cablebody.statics import (
 from cablebody.statics.catenary import solve_catenary
 from cablebody.statics.checks import LARGE_STRAIN, Extremes, check_equilibrium
 
-from conftest import EXAMPLES
+from conftest import CASE_FILES, EXAMPLES
 
 CHECKS = (AboveSurfaceWarning, SeabedWarning, LargeStrainWarning, CurrentTableWarning)
 
@@ -138,7 +138,7 @@ def test_wind_table_below_the_kite_warns_by_height():
 
 @pytest.mark.parametrize(
     "path",
-    sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("sweep_")),
+    CASE_FILES,
     ids=lambda p: p.stem,
 )
 def test_shipped_examples_raise_no_model_warning(path):

@@ -24,9 +24,9 @@ from cablebody.case import xyz
 from cablebody.environment import CurrentProfile, UniformCurrent
 from test_line_statics_3d import assert_balanced
 
-from conftest import EXAMPLES, load_scale, net_force_on_cable
+from conftest import CASE_FILES, EXAMPLES, load_scale, net_force_on_cable
 
-EXAMPLE_FILES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("sweep_"))
+EXAMPLE_FILES = CASE_FILES
 SMALL = st.floats(-1e-3, 1e-3, allow_nan=False)
 PERTURBED = settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 

@@ -47,12 +47,15 @@ _LAZY: dict[str, str] = {
     "CurrentProfile": "cablebody.environment",
     "Fluid": "cablebody.environment",
     "load_case": "cablebody.case",
+    "System": "cablebody.system",
+    "load_system": "cablebody.system",
     # the results
     "CriticalPoint": "cablebody.stability.critical",
     "FrequencyResult": "cablebody.frequency.result",
     "RootLocus": "cablebody.stability.locus",
     "StabilityMap": "cablebody.stability.locus",
     "SweepResult": "cablebody.sweep.result",
+    "SystemStaticsResult": "cablebody.system",
     "StabilityResult": "cablebody.stability.result",
     "StaticsResult": "cablebody.statics.result",
     "TransientResult": "cablebody.transient.result",
@@ -103,6 +106,8 @@ __all__ = [
     "StaticsError",
     "StaticsResult",
     "SweepResult",
+    "System",
+    "SystemStaticsResult",
     "TransientError",
     "TransientResult",
     "UnitError",
@@ -112,6 +117,7 @@ __all__ = [
     "critical_speed",
     "frequency",
     "load_case",
+    "load_system",
     "root_locus",
     "sensitivity",
     "stability",
@@ -170,6 +176,7 @@ if TYPE_CHECKING:  # what static checkers and IDEs see: the same names, eagerly
     from .stability.result import StabilityResult
     from .statics.result import StaticsResult
     from .sweep.result import SweepResult
+    from .system import System, SystemStaticsResult, load_system
     from .transient.result import TransientResult
     from .units import UnitError
     from .verbs import EquilibriumMismatchError, UnknownOptionError

@@ -17,7 +17,7 @@ import re
 import tomllib
 import typing
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import (
     BaseModel,
@@ -40,6 +40,9 @@ from .settings.stability import StabilitySettings
 from .speed_profiles import SpeedProfile, TowSpeed, as_profile
 from .units import Angle, bounded
 from .waves import RAO, AnySpectrum
+
+if TYPE_CHECKING:
+    from .system.model import System
 
 __all__ = [
     "Case",
@@ -464,11 +467,13 @@ def _models_in(annotation) -> list[type[BaseModel]]:
     return found
 
 
-def load_case(path: str | Path) -> Case:
+def load_case(path: str | Path) -> Case | System:
     """Read a TOML case file, or an example case by its name (``"hopland_HA_0.566"``).
 
     A ``path`` that is no file but a bare name of one of the example cases
-    (``cablebody examples --list``) reads that example.
+    (``cablebody examples --list``) reads that example. A file with ``[[lines]]`` or
+    ``[[points]]``, or a MoorDyn input file (``.dat``, ``.txt``), is a system of several
+    lines: a :class:`cablebody.system.System`.
 
     Raises
     ------
@@ -486,10 +491,18 @@ def load_case(path: str | Path) -> Case:
         raise CaseError(f"{path}: cannot read the case file ({error.strerror})") from None
     except UnicodeDecodeError:
         raise CaseError(f"{path}: not a text file (expected a TOML case file, UTF-8)") from None
+    if path.suffix.lower() in (".dat", ".txt"):  # a MoorDyn input file: a system
+        from .system.moordyn import read_moordyn
+
+        return read_moordyn(path, text)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise CaseError(f"{path}: not valid TOML ({error})") from None
+    if "lines" in data or "points" in data:  # [[lines]] and [[points]]: a system
+        from .system.model import system_from_dict
+
+        return system_from_dict(data, source=str(path))
     return case_from_dict(data, source=str(path))
 
 

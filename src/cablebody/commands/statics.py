@@ -25,8 +25,9 @@ from .common import (
 
 if TYPE_CHECKING:
     from ..statics.result import StaticsResult
+    from ..system.result import SystemStaticsResult
 
-__all__ = ["command", "format_joints", "format_summary"]
+__all__ = ["command", "format_joints", "format_summary", "format_system_summary"]
 
 
 def format_summary(result: StaticsResult, source: str | Path) -> str:
@@ -150,7 +151,7 @@ def command(
     ] = None,
     out: NetcdfOption = None,
 ) -> None:
-    """Equilibrium shape and tension of the cable in CASE.
+    """Equilibrium shape and tension of the cable in CASE, or of the system in CASE.
 
     Prints the configuration, the tensions and angles at both ends, the layback (and the
     lateral layback of a line that leaves the x-z plane), the depth, the length on the
@@ -163,18 +164,67 @@ def command(
     target = check_plot_target(plot, case_file, figures=1)
     check_output_file(out)
     case = load_case_or_fail(case_file)
-    from ..io.statics import statics_summary
-    from ..statics import statics
+    from ..system import System
 
+    if isinstance(case, System):
+        from ..system import statics
+
+        text, summary, figure = format_system_summary, None, draw_system
+    else:
+        from ..io.statics import statics_summary
+        from ..statics import statics
+
+        text, summary, figure = format_summary, statics_summary, draw
     with one_line_errors(case_file, "statics"):
         result = statics(case)
         emit(
             result,
             case_file,
-            text=lambda: format_summary(result, case_file),
+            text=lambda: text(result, case_file),
             json_output=json_output,
-            summary=statics_summary(result) if json_output else None,
+            summary=summary(result) if json_output and summary is not None else None,
             plot=target,
-            draw=lambda where: draw(result, where, title=case_name(case_file)),
+            draw=lambda where: figure(result, where, title=case_name(case_file)),
             out=out,
         )
+
+
+def format_system_summary(result: SystemStaticsResult, source: str | Path) -> str:
+    """The readable summary of a system's statics: bodies' positions and stiffness, points,
+    lines' tensions, six significant digits (several lines, no newline at end)."""
+    from ..system.model import DOF_NAMES
+
+    lines = [
+        f"{source}: system of {len(result.lines)} lines, {len(result.point_positions)} points "
+        f"and {len(result.body_positions)} bodies, solved in {result.iterations} Newton "
+        f"iterations (residual {result.residual:.2g})"
+    ]
+    for name, position in result.body_positions.items():
+        pose = ", ".join(significant(value) for value in position)
+        lines.append(f"  body {name}: [x, y, z, roll, pitch, yaw] = [{pose}] m, rad")
+        lines.append("    mooring stiffness -dF_i/dq_j (N/m, N/rad, N m/m, N m/rad):")
+        lines.append(f"    {'':<8}" + "".join(f"{dof:>14}" for dof in DOF_NAMES))
+        for dof, row in zip(DOF_NAMES, result.stiffness[name], strict=True):
+            lines.append(f"    {dof:<8}" + "".join(f"{significant(v):>14}" for v in row))
+    lines.append(f"  {'point':<16}{'x (m)':>14}{'y (m)':>14}{'z (m)':>14}")
+    for name, position in result.point_positions.items():
+        lines.append(f"  {name:<16}" + "".join(f"{significant(v):>14}" for v in position))
+    lines.append(
+        f"  {'line':<16}{'top':<14}{'top T (N)':>14}{'bottom T (N)':>14}{'on seabed (m)':>14}"
+    )
+    for name, line in result.lines.items():
+        values = (line.top_tension, line.bottom_tension, line.length_on_seabed)
+        lines.append(
+            f"  {name:<16}{result.line_tops[name]:<14}"
+            + "".join(f"{significant(v):>14}" for v in values)
+        )
+    return "\n".join(lines)
+
+
+def draw_system(result: SystemStaticsResult, plot, title: str) -> list[Path]:
+    """The plan view of a system, lines coloured by tension."""
+    figure = new_figure((7, 6))
+    result.plot(ax=figure, title=title)
+    path = plot.file("statics")
+    figure.savefig(path, dpi=120)
+    return [path]

@@ -10,6 +10,7 @@ package).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -33,6 +34,10 @@ from .errors import NoEquilibriumError, SlackCableError, StaticsError
 from .profile import PiecewiseProfile, plane_angle
 from .result import Segments, StaticsResult
 
+if TYPE_CHECKING:
+    from ..system.model import System
+    from ..system.result import SystemStaticsResult
+
 # The shooting solvers (scipy's integrators and root finders, a few tenths of a second to
 # import) are imported where used: a two-point line in still water needs only the closed
 # form.
@@ -53,9 +58,10 @@ __all__ = [
 ]
 
 
-def statics(case: Case, **overrides) -> StaticsResult:
+def statics(case: Case | System, **overrides) -> StaticsResult | SystemStaticsResult:
     """Equilibrium of the case's line (towed, tethered or two-point), in the vertical plane
-    or in three dimensions.
+    or in three dimensions; or of a system of several lines, points and bodies
+    (:func:`cablebody.system.statics`).
 
     The statics is the equilibrium the other analyses take as ``equilibrium=``; it takes
     none itself (the verbs' contract: :mod:`cablebody.verbs`).
@@ -78,6 +84,12 @@ def statics(case: Case, **overrides) -> StaticsResult:
     UnknownOptionError
         An override that is not a ``[statics]`` setting.
     """
+    from ..system.model import System  # lazily: the system package is built on this one
+
+    if isinstance(case, System):
+        from ..system import statics as system_statics
+
+        return system_statics(case, **overrides)
     case = apply_overrides(case, "statics", overrides)
     line = line_of(case)
     configuration = case.configuration
@@ -118,11 +130,14 @@ def _two_point(case: Case, line: Line) -> StaticsResult:
     # solve it to round-off whatever [statics] rtol asks of the integration.
     rtol = min(case.statics.rtol, 1e-12)
     if not line.is_uniform:
-        from .composite import anchor_force
+        from .composite import anchor_force, solve_still
         from .shooting import weight_scale
         from .two_point import solve_two_point
 
-        # The piecewise catenary in still water: the first guess of the shooting.
+        # In still water the piecewise catenary is the answer; in a current (or asked for
+        # the shooting) its anchor force is the shooting's first guess.
+        if method == "auto" and still:
+            return _result(case, solve_still(line, rtol), solver="catenary")
         guess = anchor_force(line, span, height, weight_scale(line))
         return _result(case, solve_two_point(line, case.statics.rtol, first_guess=guess))
     section = line.sections[0]
@@ -200,8 +215,9 @@ def _catenary_result(case: Case, line: Line, catenary, heading) -> StaticsResult
     )
 
 
-def _result(case: Case, shot) -> StaticsResult:
-    """The integrated answer (a shooting ``Shot``), checked on its samples."""
+def _result(case: Case, shot, solver: str = "shooting") -> StaticsResult:
+    """The answer of a ``Shot`` (integrated, or the piecewise catenary's), checked on its
+    samples."""
     line = line_of(case)
     s = np.linspace(0.0, line.length, case.statics.points)
     samples = shot.profile(s)
@@ -218,7 +234,7 @@ def _result(case: Case, shot) -> StaticsResult:
     return StaticsResult(
         case=case,
         length_on_seabed=shot.length_on_seabed,
-        solver="shooting",
+        solver=solver,
         iterations=shot.iterations,
         residual=shot.residual,
         profile=shot.profile,

@@ -114,6 +114,14 @@ class _SectionEquations:
         """Terminal events of the form besides the slack cable and the stream's levels."""
         return []
 
+    def _kinks(self) -> list:
+        """Where the drag load is only C1 along the line: ``|v_t| v_t`` where the stream
+        across the tangent vanishes, ``|v_n| v_n`` where the line is level (in a
+        horizontal stream ``v_n`` can vanish only there). Event functions of the state,
+        dimensionless; the integration restarts at their zeros, so that no step straddles
+        a kink (its error estimate and its dense output assume a smooth load)."""
+        raise NotImplementedError
+
     def integrate(
         self,
         start: float,
@@ -156,21 +164,18 @@ class _SectionEquations:
         slack.terminal = True
         slack.direction = -1
         own = self._events(np.asarray(y0, float), phi_start)
-        crossings = [_level_crossing(level, height) for level in self.levels]
+        crossings = [_level_crossing(level, height, atol[height]) for level in self.levels]
+        still = self.uniform and not np.any(self.stream(0.0))
+        if self.drag is not None and not still:
+            crossings += self._kinks()
         pieces, steps = [], 0
         s_now, y_now = start, np.asarray(y0, float)
-        # The level just crossed (or started on) would fire again at once: skip it.
-        skip = next(
-            (
-                c
-                for c, level in zip(crossings, self.levels, strict=True)
-                if abs(y_now[height] - level) <= atol[height]
-            ),
-            None,
-        )
+        # The levels or kinks just crossed (or started on) would fire again at once: skip
+        # them until the next restart.
+        skip = _on(crossings, start, y_now)
         fixed = 1 + len(own)
         while True:
-            events = [slack, *own] + [c for c in crossings if c is not skip]
+            events = [slack, *own] + [c for c in crossings if c not in skip]
             solution = _solve_within_budget(
                 self.rhs, (s_now, end), y_now, rtol, atol, dense, events, first_step
             )
@@ -180,9 +185,9 @@ class _SectionEquations:
                 raise StaticsError(
                     f"the integration of the cable equations failed: {solution.message}"
                 )
-            if dense and solution.t[-1] != solution.t[0]:
-                pieces.append(solution.sol)
             if solution.status == 0:
+                if dense and solution.t[-1] != solution.t[0]:
+                    pieces.append(solution.sol)
                 break
             if solution.t_events[0].size:
                 where = float(solution.t_events[0][0])
@@ -197,11 +202,25 @@ class _SectionEquations:
                     f"the cable would wind into a loop by s = {where:.6g} m from the bottom "
                     "end: no equilibrium in this stream"
                 )
-            # The stream's shear jumps at a level of its table: restart the integrator
-            # there, so that no step straddles the kink (its error estimate would not see it).
+            # The stream's shear jumps at a level of its table, or the drag law has a kink:
+            # restart the integrator there, so that no step straddles it. The step that
+            # found the event did straddle it (its end state is its interpolant's), so it
+            # is taken again from its start to the event, where the new integration ends.
             fired = next(i for i, t in enumerate(solution.t_events[fixed:]) if t.size)
-            skip = events[fixed + fired]
-            s_now, y_now = float(solution.t[-1]), solution.y[:, -1]
+            at = float(solution.t[-1])
+            before, y_before = float(solution.t[-2]), solution.y[:, -2]
+            if dense and before != solution.t[0]:
+                pieces.append(_truncated(solution.sol))
+            s_now, y_now = at, y_before
+            if at != before:
+                solution = _solve_within_budget(
+                    self.rhs, (before, at), y_before, rtol, atol, dense, [], None
+                )
+                steps += len(solution.t) - 1
+                if dense:
+                    pieces.append(solution.sol)
+                y_now = solution.y[:, -1]
+            skip = _on(crossings, at, y_now) | {events[fixed + fired]}
         final = solution.y[:, -1]
         if not np.all(np.isfinite(final)):
             raise NumericalError(
@@ -251,6 +270,10 @@ class CableEquations(_SectionEquations):
 
     def _scales(self, tension_scale, length_scale):
         return np.array([length_scale, length_scale, tension_scale, 1.0])
+
+    def _kinks(self) -> list:
+        # v_t = W cos(phi) and v_n = -W sin(phi): the tangent vertical, and level.
+        return [_terminal(lambda s, y: math.cos(y[3])), _terminal(lambda s, y: math.sin(y[3]))]
 
     # The state from the earth-frame-like quantities of the solving frame (the plane is x-z).
     @staticmethod
@@ -333,6 +356,22 @@ class SpatialEquations(_SectionEquations):
     def _scales(self, tension_scale, length_scale):
         return np.array([length_scale] * 3 + [tension_scale, 1.0, 1.0, 1.0])
 
+    def _kinks(self) -> list:
+        stream = self.stream
+
+        def across(s, y):  # v . t / (|v| |t|), 0 where the tangent is across the stream
+            ux, uy, uz = stream(y[2])
+            speed = math.sqrt(ux * ux + uy * uy + uz * uz)
+            if speed == 0.0:
+                return 1.0
+            norm = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+            return (ux * y[4] + uy * y[5] + uz * y[6]) / (speed * norm)
+
+        def level(s, y):
+            return y[6] / math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+
+        return [_terminal(across), _terminal(level)]
+
     @staticmethod
     def state(position, force, like=None) -> np.ndarray:
         """The state at ``position`` ``(x, y, z)`` where the line carries ``force`` (N)."""
@@ -398,12 +437,32 @@ class _BudgetExceeded(NumericalError):
     ``NumericalError`` should one ever escape)."""
 
 
-def _level_crossing(level: float, height: int):
+def _level_crossing(level: float, height: int, tolerance: float):
     def crossing(s, y):
         return y[height] - level
 
-    crossing.terminal = True
-    return crossing
+    return _terminal(crossing, tolerance)
+
+
+#: A kink event's value (a cosine) below which the integration is taken to start on it.
+_KINK_TOLERANCE = 1e-12
+
+
+def _terminal(event, tolerance: float = _KINK_TOLERANCE):
+    """``event`` made terminal, with the size of its value at which a start is on it."""
+    event.terminal = True
+    event.tolerance = tolerance
+    return event
+
+
+def _on(crossings: list, s: float, y: np.ndarray) -> set:
+    """The crossings (levels, kinks) whose value at ``(s, y)`` is within their tolerance."""
+    return {c for c in crossings if abs(c(s, y)) <= c.tolerance}
+
+
+def _truncated(solution: OdeSolution) -> OdeSolution:
+    """``solution`` without its last step."""
+    return OdeSolution(solution.ts[:-1], solution.interpolants[:-1])
 
 
 def _joined(pieces: list[OdeSolution]) -> OdeSolution:

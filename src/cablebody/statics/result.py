@@ -345,6 +345,13 @@ class StaticsResult:
             tension_gradient=np.diff(end_tension) / (upper - lower),
         )
 
+    def stiffness(self):
+        """The end stiffness of a two-point line (a ``LineStiffness``: the 6x6 matrix, N/m,
+        and the end forces), computed when asked: :func:`.stiffness.line_stiffness`."""
+        from .stiffness import line_stiffness
+
+        return line_stiffness(self)
+
     # ----------------------------------------------------------------- output
     def summary(self) -> dict[str, float]:
         """End values in SI, the keys of ``cablebody statics --json``."""

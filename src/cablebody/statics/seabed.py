@@ -23,11 +23,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
+from ..line import Line
 from .errors import NoEquilibriumError
 from .line_equations import Stretch
 from .profile import GroundedPiece
 
-__all__ = ["Grounding", "Ungrounded", "grounding"]
+__all__ = ["Grounding", "Ungrounded", "check_clear_of_seabed", "grounding"]
 
 
 class Ungrounded(NoEquilibriumError):
@@ -148,3 +151,23 @@ def _tensions(stretches, loads, horizontal, lift, partial):
         joints.append((start, tension, above))
     joints.reverse()
     return tops[::-1], joints
+
+
+def check_clear_of_seabed(line: Line, profile, grounded_length: float) -> None:
+    """Refuse a solved line on a seabed whose suspended part dips below it (the model has
+    one grounded part, from the anchor): checked at 201 points of ``profile`` (absolute
+    heights) from the touchdown up, to 1e-6 of the length.
+
+    Raises
+    ------
+    NoEquilibriumError
+    """
+    if not line.seabed:
+        return
+    length = line.length
+    lowest = float(np.min(profile(np.linspace(grounded_length, length, 201))[1]))
+    if lowest < line.bottom[2] - 1e-6 * length:
+        raise NoEquilibriumError(
+            "the line would pass below the seabed: it would touch it again above its "
+            "touchdown, and the model has one grounded part, from the anchor"
+        )

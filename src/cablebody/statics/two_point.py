@@ -21,7 +21,7 @@ from ..line import Line
 from .errors import NoEquilibriumError, SlackCableError, StaticsError
 from .line_equations import LineEquations, line_equations, stretches_of
 from .profile import PlanePiece
-from .seabed import Ungrounded, grounding
+from .seabed import Ungrounded, check_clear_of_seabed, grounding
 from .shooting import Shot, end_records, profile_of, records_of, weight_scale, with_joints
 
 __all__ = ["solve_two_point"]
@@ -84,11 +84,15 @@ def solve_two_point(
         )
         h0, v0 = abs(net), 0.5 * net
     scale = max(math.hypot(h0, v0), weights * 1e-3, 1e-3)
-    guess = [math.log(max(math.hypot(h0, v0), 1e-6 * scale) / scale), math.atan2(v0, h0)]
+    # The size of the force as 1 + log(T_0/scale): hybr's step test is relative to the
+    # size of the unknowns (xtol), and log(T_0/scale) is about 0 from a good first guess,
+    # so that an unknown of size 1 lets the test pass at the integration's own precision
+    # instead of iterating on noise until hybr reports no progress.
+    guess = [1.0 + math.log(max(math.hypot(h0, v0), 1e-6 * scale) / scale), math.atan2(v0, h0)]
     guess = np.array(guess if line.planar else [*guess, 0.0])
 
     def shoot(q, eqs: LineEquations, dense: bool):
-        tension0, phi0 = scale * math.exp(q[0]), q[1]
+        tension0, phi0 = scale * math.exp(q[0] - 1.0), q[1]
         heading = 0.0 if line.planar else azimuth + q[2]
         grounded, s_start = None, 0.0
         state = form.directed((0.0, 0.0, anchor[2]), tension0, phi0, heading)
@@ -110,12 +114,15 @@ def solve_two_point(
     # each shot is kept by its point (and its equations, so that an id is never reused).
     shots: dict = {}
 
+    evaluated: list[int] = []  # one entry per shot taken (the iterations reported)
+
     def residual(q, eqs):
         key = (id(eqs), np.asarray(q, float).tobytes())
         if key not in shots:
             if len(shots) > 8:
                 shots.clear()
             shots[key] = (eqs, _mismatch(q, eqs))
+            evaluated.append(1)
         return shots[key][1].copy()
 
     blocked: list[str] = []  # why the latest trial without a shape had none
@@ -131,6 +138,16 @@ def solve_two_point(
     tolerance = _ACCEPT_FACTOR * rtol
     iterations = 0
 
+    def stopping(q, eqs):
+        """The residual, stopping hybr at a point whose mismatch is within the
+        integration's own ``rtol``: below it, hybr's steps (its test is relative to the
+        unknowns) would only chase the integration's error, a dozen more shots at
+        ``rtol = 1e-11`` where the answer is found in six."""
+        mismatch = residual(q, eqs)
+        if np.max(np.abs(mismatch)) <= rtol:
+            raise _Converged(np.array(q, float))
+        return mismatch
+
     def solve_at(eqs, start):
         """hybr from ``start``; accepted on the mismatch recomputed at its answer.
 
@@ -138,10 +155,15 @@ def solve_two_point(
         at a root already inside the tolerance, and its last ``fun`` need not be at ``x``.
         """
         nonlocal iterations
-        result = root(residual, start, args=(eqs,), method="hybr", options={"xtol": rtol})
-        iterations += int(result.nfev) + 1
-        mismatch = np.max(np.abs(residual(result.x, eqs)))
-        return bool(mismatch < tolerance), result.x
+        count = len(evaluated)
+        try:
+            result = root(stopping, start, args=(eqs,), method="hybr", options={"xtol": rtol})
+            answer = result.x
+        except _Converged as converged:
+            answer = converged.point
+        iterations += len(evaluated) - count
+        mismatch = np.max(np.abs(residual(answer, eqs)))
+        return bool(mismatch < tolerance), answer
 
     ok, q = solve_at(eqs_full, guess)
     if not ok and line.stream.at_rest:
@@ -171,18 +193,20 @@ def solve_two_point(
         pieces = on_seabed + pieces
     profile = profile_of(eqs_full, pieces, (anchor[0], anchor[1], 0.0), heading=(sign, 0.0))
     seabed_length = grounded.length if grounded is not None else 0.0
-    if line.seabed:
-        lowest = float(np.min(profile(np.linspace(seabed_length, length, 201))[1]))
-        if lowest < anchor[2] - 1e-6 * length:
-            raise NoEquilibriumError(
-                "the line would pass below the seabed: it would touch it again above its "
-                "touchdown, and the model has one grounded part, from the anchor"
-            )
+    check_clear_of_seabed(line, profile, seabed_length)
     records = records_of(eqs_full, path) | end_records(line, profile)
     if grounded is not None:
         records |= {s: (below, above) for s, below, above in grounded.joints}
     profile = with_joints(line, profile, records)
     return Shot(profile, seabed_length, iterations, float(np.max(np.abs(check)) * length))
+
+
+class _Converged(Exception):
+    """Raised from the residual to stop hybr at ``point`` (see ``stopping``)."""
+
+    def __init__(self, point: np.ndarray):
+        super().__init__()
+        self.point = point
 
 
 def _why(blocked: list[str]) -> str:

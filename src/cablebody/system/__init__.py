@@ -1,0 +1,54 @@
+"""Systems of several lines: bodies in six degrees of freedom, connection points, lines.
+
+A mooring or towing system (issue 13) is read from a TOML file with ``[[bodies]]``,
+``[[points]]`` and ``[[lines]]`` (:func:`load_system`, docs/systems.md); its statics
+(:func:`statics`) finds the equilibrium of every free body and point with each line solved
+as a two-point line between its ends, and the 6x6 mooring stiffness of each body from the
+lines' analytic end stiffness (docs/theory/system.md).
+
+>>> import cablebody.system as cs
+>>> system = cs.load_system("examples/system_oc3_hywind.toml")  # doctest: +SKIP
+>>> result = cs.statics(system)                                 # doctest: +SKIP
+>>> result.summary()["bodies"]["spar"]["position"]              # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+from .model import (
+    LineType,
+    System,
+    SystemBody,
+    SystemLine,
+    SystemPoint,
+    SystemSeabed,
+    SystemStaticsSettings,
+    load_system,
+    system_from_dict,
+)
+from .moordyn import MoorDynExtras, read_moordyn, to_moordyn, write_moordyn
+from .newton import SystemEquilibriumError, SystemSeabedWarning, offset_curve, statics
+from .plot import plot_offset_curve, plot_plan
+from .result import SystemStaticsResult
+
+__all__ = [
+    "LineType",
+    "MoorDynExtras",
+    "System",
+    "SystemBody",
+    "SystemEquilibriumError",
+    "SystemLine",
+    "SystemPoint",
+    "SystemSeabed",
+    "SystemSeabedWarning",
+    "SystemStaticsResult",
+    "SystemStaticsSettings",
+    "load_system",
+    "offset_curve",
+    "plot_offset_curve",
+    "plot_plan",
+    "read_moordyn",
+    "statics",
+    "system_from_dict",
+    "to_moordyn",
+    "write_moordyn",
+]

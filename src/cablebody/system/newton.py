@@ -1,0 +1,304 @@
+"""The statics of a system: a damped Newton iteration on the free bodies and points.
+
+The residual is the generalised force on every free coordinate (lines, weight, buoyancy,
+waterplane, external loads: :mod:`cablebody.system.forces`); its Jacobian is assembled
+from the lines' analytic end stiffness, so each iteration costs one solve of every line.
+A step is limited (a tenth of the shortest line in translation, 0.1 rad in rotation) and
+halved until the scaled residual decreases (Armijo's rule), or until a line has an
+equilibrium again if the step stretched one too far (docs/theory/system.md section 4).
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from ..case import CaseError, format_validation_error
+from ..errors import NoEquilibriumError, NotApplicableError, StaticsError
+from ..statics.checks import BelowAnchorWarning, SeabedWarning
+from ..verbs import UnknownOptionError
+from .forces import Layout, State, evaluate
+from .model import System, SystemStaticsSettings
+from .result import SystemStaticsResult
+
+__all__ = ["SystemEquilibriumError", "SystemSeabedWarning", "offset_curve", "statics"]
+
+_MAX_HALVINGS = 30
+_MAX_ROTATION = 0.1  # rad per Newton step
+_ARMIJO = 1e-4
+
+
+class SystemEquilibriumError(NoEquilibriumError):
+    """The system's statics found no equilibrium; the message names the coordinate whose
+    force balance was furthest from met.
+
+    Attributes
+    ----------
+    coordinate : str
+        E.g. ``"body 'spar' x"``.
+    residual : float
+        Its scaled force imbalance.
+    """
+
+    def __init__(self, message: str, coordinate: str = "", residual: float = float("nan")):
+        super().__init__(message)
+        self.coordinate = coordinate
+        self.residual = residual
+
+
+def statics(system: System, **overrides) -> SystemStaticsResult:
+    """Equilibrium of every free body and point of ``system``.
+
+    Parameters
+    ----------
+    system : System
+    **overrides
+        Fields of the system's ``[statics]`` settings (``rtol``, ``max_iterations``,
+        ``line_rtol``).
+
+    Returns
+    -------
+    SystemStaticsResult
+
+    Raises
+    ------
+    SystemEquilibriumError
+        With the coordinate that did not balance, when the iteration does not converge.
+    StaticsError
+        When a line has no equilibrium at the starting positions.
+    NotApplicableError
+        For a system in a current, or a line with no horizontal tension (vertical: its
+        plane, and so its transverse stiffness, is not defined).
+    """
+    system = _with_settings(system, overrides)
+    if not system.fluid.is_quiescent:
+        raise NotApplicableError(
+            "fluid.current: the statics of a system is for still water (the end stiffness of "
+            "a line in a current needs the shooting's sensitivities, not yet available)"
+        )
+    layout = Layout.of(system)
+    state = evaluate(system, layout, layout.start(system))
+    settings = system.statics
+    iterations = 0
+    while True:
+        scaled = _scaled(system, layout, state)
+        worst = int(np.argmax(np.abs(scaled))) if scaled.size else 0
+        if not scaled.size or abs(scaled[worst]) <= settings.rtol:
+            break
+        if iterations == settings.max_iterations:
+            label = layout.names(system)[layout.free[worst]]
+            raise SystemEquilibriumError(
+                f"no equilibrium after {iterations} Newton iterations: the force balance of "
+                f"{label} is off by {abs(scaled[worst]):.3g} of the largest force "
+                f"(asked: {settings.rtol:.3g})",
+                coordinate=label,
+                residual=float(abs(scaled[worst])),
+            )
+        state = _newton_step(system, layout, state, scaled)
+        iterations += 1
+    _warn(system, state)
+    return _result(system, layout, state, iterations, float(np.max(np.abs(scaled), initial=0)))
+
+
+class SystemSeabedWarning(SeabedWarning):
+    """A line whose lower end is not on the seabed reaches below it (a system's line rests
+    on the seabed only from an anchor on it)."""
+
+
+def _warn(system: System, state: State) -> None:
+    """The warnings of the lines' statics at the equilibrium, each naming its line, and the
+    seabed's own check: a line not anchored on the seabed must stay above it (its statics
+    warns of a line hanging below its lower end, a free point or a body's, in its place)."""
+    level = system.seabed_level
+    for name, line in state.lines.items():
+        for caught in line.warnings:
+            if not issubclass(caught.category, BelowAnchorWarning):
+                warnings.warn(f"line {name!r}: {caught.message}", caught.category, stacklevel=3)
+        lowest = float(np.min(line.result.z))
+        if line.result.case.seabed is None and lowest < level - 1e-9 * abs(level):
+            warnings.warn(
+                f"line {name!r} reaches z = {lowest:.6g} m, below the seabed (z = "
+                f"{level:.6g} m): its lower end ({line.bottom!r}) is not on the seabed, so "
+                "the line is solved as if the seabed were not there",
+                SystemSeabedWarning,
+                stacklevel=3,
+            )
+
+
+def _with_settings(system: System, overrides: dict) -> System:
+    """``system`` with fields of its ``[statics]`` settings replaced (as the case verbs'
+    overrides, :func:`cablebody.verbs.apply_overrides`)."""
+    if not overrides:
+        return system
+    from pydantic import ValidationError
+
+    model = SystemStaticsSettings
+    unknown = sorted(set(overrides) - set(model.model_fields))
+    if unknown:
+        raise UnknownOptionError(
+            f"statics: unknown option {unknown[0]!r}; the [statics] settings of a system "
+            f"are: {', '.join(sorted(model.model_fields))}"
+        )
+    try:
+        settings = model.model_validate({**system.statics.model_dump(), **overrides})
+    except ValidationError as error:
+        raise CaseError(f"statics: statics.{format_validation_error(error)}") from None
+    return system.model_copy(update={"statics": settings})
+
+
+def _scaled(system: System, layout: Layout, state: State) -> np.ndarray:
+    """The residual on the free coordinates, forces over the force scale and moments over
+    the force scale times the length scale."""
+    weights = np.full(layout.size, state.force_scale)
+    for body in system.bodies:
+        at = layout.offsets[body.name]
+        weights[at + 3 : at + 6] *= state.length_scale
+    return (state.generalised_force / weights)[layout.free]
+
+
+def _newton_step(system: System, layout: Layout, state: State, scaled: np.ndarray) -> State:
+    free = layout.free
+    jacobian = state.jacobian(system, layout)[np.ix_(free, free)]
+    residual = state.generalised_force[free]
+    try:
+        step = np.linalg.solve(jacobian, -residual)
+    except np.linalg.LinAlgError:
+        step = np.linalg.lstsq(jacobian, -residual, rcond=None)[0]
+    step *= _step_limit(system, layout, step)
+    merit = float(scaled @ scaled)
+    alpha = 1.0
+    for _ in range(_MAX_HALVINGS):
+        u = state.u.copy()
+        u[free] += alpha * step
+        try:
+            trial = evaluate(system, layout, u)
+        except StaticsError:
+            alpha /= 2
+            continue
+        trial_scaled = _scaled(system, layout, trial)
+        if float(trial_scaled @ trial_scaled) <= (1 - 2 * _ARMIJO * alpha) * merit:
+            return trial
+        alpha /= 2
+    label = layout.names(system)[free[int(np.argmax(np.abs(scaled)))]]
+    raise SystemEquilibriumError(
+        f"no equilibrium: the Newton step found no lower force imbalance (the worst is "
+        f"{label}, off by {float(np.max(np.abs(scaled))):.3g} of the largest force)",
+        coordinate=label,
+        residual=float(np.max(np.abs(scaled))),
+    )
+
+
+def _step_limit(system: System, layout: Layout, step: np.ndarray) -> float:
+    """The factor (at most 1) that keeps a step within a tenth of the shortest line in
+    translation and :data:`_MAX_ROTATION` in rotation."""
+    reach = 0.1 * min(system.cable(line.name).length for line in system.lines)
+    full = np.zeros(layout.size)
+    full[layout.free] = step
+    factor = 1.0
+    rotations = np.zeros(layout.size, bool)
+    for body in system.bodies:
+        rotations[layout.offsets[body.name] + 3 : layout.offsets[body.name] + 6] = True
+    largest_turn = np.max(np.abs(full[rotations]), initial=0.0)
+    largest_move = np.max(np.abs(full[~rotations]), initial=0.0)
+    if largest_turn > _MAX_ROTATION:
+        factor = min(factor, _MAX_ROTATION / largest_turn)
+    if largest_move > reach:
+        factor = min(factor, reach / largest_move)
+    return factor
+
+
+def _result(
+    system: System, layout: Layout, state: State, iterations: int, residual: float
+) -> SystemStaticsResult:
+    bodies, stiffness, forces = {}, {}, {}
+    condensed = _condensed(layout, state.line_stiffness)
+    for body in system.bodies:
+        at = layout.offsets[body.name]
+        bodies[body.name] = state.u[at : at + 6]
+        stiffness[body.name] = condensed[at : at + 6, at : at + 6]
+        forces[body.name] = state.line_force[at : at + 6]
+    return SystemStaticsResult(
+        system=system,
+        body_positions=bodies,
+        point_positions=dict(state.positions),
+        lines={name: line.result for name, line in state.lines.items()},
+        line_tops={name: line.top for name, line in state.lines.items()},
+        stiffness=stiffness,
+        line_forces=forces,
+        iterations=iterations,
+        residual=residual,
+    )
+
+
+def _condensed(layout: Layout, stiffness: np.ndarray) -> np.ndarray:
+    """The stiffness with the free points in equilibrium: the Schur complement
+    ``K_bb - K_bp K_pp^-1 K_pb`` over the free points' coordinates ``p``."""
+    points = layout.points
+    if not points.size:
+        return stiffness
+    others = np.setdiff1d(np.arange(layout.size), points)
+    reduced = stiffness.copy()
+    coupling = np.linalg.solve(stiffness[np.ix_(points, points)], stiffness[np.ix_(points, others)])
+    reduced[np.ix_(others, others)] -= stiffness[np.ix_(others, points)] @ coupling
+    return reduced
+
+
+def offset_curve(
+    system: System,
+    body: str,
+    offsets: Sequence[float],
+    heading: float = 0.0,
+    progress: Callable[[int, int], None] | None = None,
+) -> dict:
+    """Tensions, restoring force and stiffness of ``body`` moved along a heading.
+
+    The body is held at its ``position`` moved horizontally by each offset along
+    ``heading`` (rad, from +x towards +y), its angles kept; the free points find their
+    equilibrium.
+
+    Parameters
+    ----------
+    system : System
+    body : str
+    offsets : sequence of float, m
+    heading : float, rad
+    progress : callable, optional
+        ``progress(done, total)`` after each offset.
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``offset``: ``restoring_force`` (N, the lines' force along the heading),
+        ``top_tension`` over ``line`` (N), ``mooring_stiffness`` over ``dof`` and ``dof_``.
+    """
+    import xarray as xr
+
+    direction = np.array([np.cos(heading), np.sin(heading)])
+    reference = np.asarray(system.body(body).position, float)
+    forces, tensions, stiffness = [], [], []
+    offsets = np.asarray(offsets, float)
+    for done, offset in enumerate(offsets, start=1):
+        position = reference.copy()
+        position[:2] += offset * direction
+        result = statics(system.with_body_held(body, position))
+        forces.append(float(result.line_forces[body][:2] @ direction))
+        tensions.append([result.top_tension(line.name) for line in system.lines])
+        stiffness.append(result.stiffness[body])
+        if progress is not None:
+            progress(done, len(offsets))
+    return xr.Dataset(
+        {
+            "restoring_force": ("offset", forces, {"units": "N"}),
+            "top_tension": (("offset", "line"), tensions, {"units": "N"}),
+            "mooring_stiffness": (("offset", "dof", "dof_"), stiffness),
+        },
+        coords={
+            "offset": ("offset", offsets, {"units": "m"}),
+            "line": [line.name for line in system.lines],
+            "dof": ["x", "y", "z", "roll", "pitch", "yaw"],
+            "dof_": ["x", "y", "z", "roll", "pitch", "yaw"],
+        },
+        attrs={"body": body, "heading": float(heading)},
+    )
