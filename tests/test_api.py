@@ -263,7 +263,9 @@ def test_results_are_values(kind, results):
 # ------------------------------------------------------------------------------- errors
 def _error_classes():
     """Every exception class cablebody defines: every module is imported first, so the
-    list does not depend on what other tests happened to import."""
+    list does not depend on what other tests happened to import. A private one (``_``)
+    is a control-flow signal caught in the function that raises it (the shooting's
+    ``_Converged`` stops scipy's hybr): it never reaches a user."""
     import importlib
     import pkgutil
 
@@ -279,6 +281,7 @@ def _error_classes():
                 and issubclass(value, Exception)
                 and not issubclass(value, Warning)
                 and value.__module__.startswith("cablebody")
+                and not value.__name__.startswith("_")
             ):
                 seen.add(value)
     return sorted(seen, key=lambda c: (c.__module__, c.__name__))

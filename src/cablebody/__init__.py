@@ -78,7 +78,7 @@ _LAZY: dict[str, str] = {
 }
 
 #: Verbs whose name is also their package's: the package itself is the callable.
-_PACKAGES = frozenset({"statics", "stability", "frequency", "transient", "sweep"})
+_PACKAGES = frozenset({"statics", "stability", "frequency", "transient", "sweep", "sensitivity"})
 
 __all__ = [
     "Body",

@@ -9,7 +9,10 @@ Latin-hypercube sample run on the sweep executors, and the vertex bounds of the 
 (:mod:`.uncertainty`). Theory: ``docs/theory/sensitivity.md``.
 """
 
+from ..verbs import callable_package
 from .derivatives import QUANTITIES, SensitivityResult, sensitivity
 from .uncertainty import UncertaintyResult, uncertainty
 
 __all__ = ["QUANTITIES", "SensitivityResult", "UncertaintyResult", "sensitivity", "uncertainty"]
+
+callable_package(__name__, sensitivity)  # cb.sensitivity(...) is the verb
