@@ -36,6 +36,12 @@ def _moved(value: float, fraction: float) -> float:
     return value + fraction * (abs(value) if value != 0 else 1.0)
 
 
+def _moved_speed(value: float, fraction: float) -> float:
+    """A speed magnitude (a tow's, a current's with a heading) moved as :func:`_moved`,
+    kept non-negative: a ship at rest (an ROV under a heaving ship) moves at |fraction|."""
+    return abs(_moved(value, fraction))
+
+
 def perturbed(case: cb.Case, ends: tuple[float, ...], speed: float) -> dict:
     """The dotted-path changes that move the case's ends, tow speed and current."""
     changes: dict = {}
@@ -48,15 +54,15 @@ def perturbed(case: cb.Case, ends: tuple[float, ...], speed: float) -> dict:
         changes.update({"ends.anchor": a[:n], "ends.fairlead": f[:n]})
     if case.tow is not None:
         if isinstance(case.tow.speed, float):
-            changes["tow.speed"] = _moved(case.tow.speed, speed)
+            changes["tow.speed"] = _moved_speed(case.tow.speed, speed)
         else:  # a manoeuvre: the statics is at its initial speed
-            changes["tow.speed.initial"] = _moved(case.tow.initial_speed, speed)
+            changes["tow.speed.initial"] = _moved_speed(case.tow.initial_speed, speed)
     current = case.fluid.current
     has_drag = all(section.drag is not None for section in case.cable.sections)
     if isinstance(current, CurrentProfile):
         changes["fluid.current.speed"] = [v * (1 + speed) for v in current.speed]
     elif isinstance(current, UniformCurrent):
-        changes["fluid.current.speed"] = _moved(current.speed, speed)
+        changes["fluid.current.speed"] = _moved_speed(current.speed, speed)
     elif current != 0 or has_drag:  # a still-water line needs no drag law
         changes["fluid.current"] = _moved(current, speed)
     return changes

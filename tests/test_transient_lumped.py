@@ -303,7 +303,7 @@ def test_result_is_frozen_and_its_dataset_labelled(tmp_path):
     dataset = result.to_dataset()
     for name, variable in {**dataset.data_vars, **dataset.coords}.items():
         assert "units" in variable.attrs, name
-    np.testing.assert_array_equal(dataset["top_force_z"], result.top_force[:, 2])
+    np.testing.assert_array_equal(dataset["top_tension_z"], result.top_force[:, 2])
     from cablebody.io.datasets import read_netcdf, write_netcdf
 
     write_netcdf(dataset, tmp_path / "run.nc")

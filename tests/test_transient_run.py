@@ -140,7 +140,7 @@ def test_settling_time_of_an_exponential(tau):
 def test_dataset_has_the_histories_with_units(run, tmp_path):
     data = run.to_dataset()
     n = run.elements
-    assert data.sizes == {"time": run.time.size, "node": n + 1, "element": n}
+    assert data.sizes == {"time": run.time.size, "node": n + 1, "element": n, "joint": 0}
     for name in (
         "x",
         "x_earth",
@@ -188,9 +188,11 @@ def test_keywords_take_units():
     np.testing.assert_allclose(result.time, [0.0, 30.0, 60.0])
 
 
-def test_a_case_that_is_not_towed_is_refused():
-    with pytest.raises(ValueError, match=r"needs a \[tow\] section"):
-        transient(cb.load_case(EXAMPLES / "chain_catenary.toml"))
+def test_the_linked_elements_refuse_a_case_that_is_not_towed():
+    """Named explicitly, Vaz & Patel's model says it is for towed cases and what runs the
+    others ("auto" runs a moored line on the lumped engine: tests/test_transient_verb.py)."""
+    with pytest.raises(ValueError, match=r"for towed cases: use method = 'lumped'"):
+        transient(cb.load_case(EXAMPLES / "chain_catenary.toml"), method="Radau")
 
 
 def test_no_progress_bar_off_a_terminal(capsys):
@@ -288,9 +290,9 @@ end_time = 30
     assert "transient failed" in line and "goes slack at t = " in line
 
 
-def test_cli_refuses_a_moored_case():
-    result = invoke("transient", EXAMPLES / "chain_catenary.toml")
-    assert result.exit_code == 2 and "[tow]" in result.stderr
+def test_cli_linked_elements_refuse_a_moored_case():
+    result = invoke("transient", EXAMPLES / "chain_catenary.toml", "--method", "Radau")
+    assert result.exit_code == 2 and "for towed cases" in result.stderr
 
 
 # ----------------------------------------------------------------------------- demo
@@ -301,7 +303,7 @@ def test_demo_section_writes_the_ha_manoeuvre(tmp_path):
         warnings.simplefilter("error")
         section = transient_section(tmp_path, ["hopland_HA_0.566"])
     assert section.failures == ()
-    (entry,) = section.summary.values()
+    entry = section.summary["hopland_HA_accelerating_linear"]
     assert entry["final_top_tension"] == pytest.approx(entry["statics_final_top_tension"], rel=1e-4)
     assert entry["final_top_tension"] == pytest.approx(3096.0, rel=5e-3)  # Table 2
     for path in section.figures:
@@ -309,11 +311,13 @@ def test_demo_section_writes_the_ha_manoeuvre(tmp_path):
     assert "Transient" in section.markdown
 
 
-def test_demo_section_skips_without_its_case(tmp_path):
-    from cablebody.commands.transient_demo import transient_section
+def test_demo_section_skips_the_manoeuvre_without_its_case(tmp_path, monkeypatch):
+    from cablebody.commands import transient_demo
 
-    section = transient_section(tmp_path, ["chain_catenary"])
+    monkeypatch.setattr(transient_demo, "EXAMPLES", {})  # the lumped examples: their own test
+    section = transient_demo.transient_section(tmp_path, ["chain_catenary"])
     assert section.summary == {} and section.figures == ()
+    assert "Not run: its case hopland_HA_0.566 was not selected" in section.markdown
 
 
 def test_dataset_of_a_python_callable_speed_names_it(tmp_path):

@@ -244,7 +244,10 @@ def test_towed_body_settles_on_the_discrete_steady_tow():
             }
         }
     )
-    run = transient(manoeuvre, elements=16, end_time=2000, output_interval=50, rtol=1e-9)
+    # the linked elements by name: "auto" runs this extensible cable on the lumped masses
+    run = transient(
+        manoeuvre, elements=16, end_time=2000, output_interval=50, rtol=1e-9, method="Radau"
+    )
     model = LinkedElementModel.from_case(case, 16)
     steady = discrete_equilibrium(model, final_speed, statics_seed(case, 16))
     np.testing.assert_allclose(run.angle[-1], steady.angle[::-1], rtol=0, atol=1e-7)

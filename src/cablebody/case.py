@@ -37,7 +37,7 @@ from .motion import Motion
 from .settings.frequency import FrequencySettings
 from .settings.simulation import SimulationSettings
 from .settings.stability import StabilitySettings
-from .speed_profiles import SpeedProfile, TowSpeed, as_profile
+from .speed_profiles import ShipPath, SpeedProfile, TowSpeed, Track, Turn, as_profile
 from .units import Angle, bounded
 from .waves import RAO, AnySpectrum
 
@@ -101,6 +101,13 @@ class Tow(BaseModel):
         The ship's direction of travel, from +x towards +y (0 unless given): the stream it
         sees is the current less its velocity, so a tow across a current trails out of the
         x-z plane.
+    turn : dict, optional
+        A turn for the transient, ``{ rate = "0.5 deg/s", start = "100 s", duration =
+        "180 s" }`` (:class:`~cablebody.speed_profiles.Turn`).
+    track : dict, optional
+        The towing point's track for the transient, ``{ time = [...], x = [...], y =
+        [...] }`` (:class:`~cablebody.speed_profiles.Track`); it gives the speed and the
+        heading (``speed`` and ``heading``, if given, must be the track's at ``t = 0``).
     """
 
     model_config = _MODEL
@@ -108,6 +115,35 @@ class Tow(BaseModel):
     speed: TowSpeed
     point: Point = (0.0, 0.0)
     heading: Angle = 0.0
+    turn: Turn | None = None
+    track: Track | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _speed_from_track(cls, data):
+        if not isinstance(data, dict) or data.get("track") is None:
+            return data
+        if data.get("turn") is not None:
+            raise ValueError("give a 'turn' or a 'track', not both")
+        track = (
+            data["track"]
+            if isinstance(data["track"], Track)
+            else Track.model_validate(data["track"])
+        )
+        given = {"speed": track.initial_speed, "heading": track.initial_heading}
+        for name, value in given.items():
+            if name in data and not _close(_as_float(data[name], name), value):
+                raise ValueError(
+                    f"track: gives the {name} at t = 0 ({value:.6g} "
+                    f"{'m/s' if name == 'speed' else 'rad'}); leave out "
+                    f"'{name}' or give that value (got {data[name]!r})"
+                )
+        return {**data, **given, "track": track}
+
+    @property
+    def path(self) -> ShipPath:
+        """The towing point's motion over ground (speed history, heading, turn or track)."""
+        return ShipPath(self.speed_profile, self.heading, self.turn, self.track)
 
     @property
     def initial_speed(self) -> float:
@@ -512,6 +548,19 @@ def case_from_dict(data: dict, source: str | None = None) -> Case:
         return Case.model_validate(data)
     except ValidationError as error:
         raise CaseError(format_validation_error(error, source)) from None
+
+
+def _as_float(value, name: str) -> float:
+    """A tow's plain speed or heading as SI, for the track's check (a profile is NaN)."""
+    from .units import to_si
+
+    if isinstance(value, (dict, SpeedProfile)):
+        return math.nan
+    return to_si(value, "speed" if name == "speed" else "angle")
+
+
+def _close(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
 
 
 def _finite(value: float) -> bool:

@@ -18,6 +18,7 @@ Vaz & Patel (1995) eqs 14a-b, with ``tau = (t - start)/duration`` in [0, 1]:
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from functools import lru_cache
@@ -36,7 +37,7 @@ from pydantic import (
     model_validator,
 )
 
-from .units import Time, UnitError, bounded, to_si
+from .units import AngularRate, Length, Time, UnitError, bounded, to_si
 
 #: Tow speeds above this (m/s) are refused as implausible: no towed cable moves at 1 km/s,
 #: and the drag's square of such a speed overflows.
@@ -52,9 +53,12 @@ __all__ = [
     "FunctionSpeed",
     "LinearRamp",
     "ParabolicRamp",
+    "ShipPath",
     "SpeedProfile",
     "TableSpeed",
     "TowSpeed",
+    "Track",
+    "Turn",
     "as_profile",
 ]
 
@@ -400,3 +404,163 @@ def _parse_tow_speed(value: Any) -> Any:
 
 #: The pydantic type of ``[tow] speed``: a plain speed (an SI float) or a speed profile.
 TowSpeed = Annotated[float | SerializeAsAny[SpeedProfile], BeforeValidator(_parse_tow_speed)]
+
+
+# ----------------------------------------------------------------------------- the ship's path
+class Turn(BaseModel):
+    """A turn at a steady rate: the heading changes by ``rate`` (positive from +x towards
+    +y) from ``start`` for ``duration``, the speed following the speed profile.
+
+    ``[tow] turn = { rate = "0.5 deg/s", start = "100 s", duration = "180 s" }``
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    rate: AngularRate = Field(allow_inf_nan=False)
+    start: Time = Field(default=0.0, ge=0)
+    duration: Time = Field(gt=0)
+
+    @property
+    def angle(self) -> float:
+        """The total change of heading, rad."""
+        return self.rate * self.duration
+
+    def heading_change(self, t):
+        """The change of heading since ``t = 0`` (rad) and its rate (rad/s) at ``t``."""
+        t = np.asarray(t, float)
+        turning = (t >= self.start) & (t < self.start + self.duration)
+        return self.rate * np.clip(t - self.start, 0.0, self.duration), np.where(
+            turning, self.rate, 0.0
+        )
+
+
+class Track(BaseModel):
+    """The towing point's track over ground: ``time`` (s, increasing), ``x``, ``y`` (m).
+
+    Interpolated by monotone cubics (PCHIP: no overshoot between points, continuous
+    velocity); the heading is the track's direction and the tow speed its speed. Before the
+    first time and after the last the towing point runs straight on at the track's end
+    velocity.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    time: tuple[Time, ...]
+    x: tuple[Length, ...]
+    y: tuple[Length, ...]
+
+    @model_validator(mode="after")
+    def _check(self):
+        if not len(self.time) == len(self.x) == len(self.y) or len(self.time) < 2:
+            raise ValueError(
+                "a track needs at least two (time, x, y) points in lists of equal length "
+                f"(got {len(self.time)} times, {len(self.x)} x and {len(self.y)} y)"
+            )
+        if any(b <= a for a, b in pairwise(self.time)):
+            raise ValueError(f"the track's times must increase (got {list(self.time)})")
+        return self
+
+    @property
+    def _splines(self):
+        return _track_splines(self.time, self.x, self.y)
+
+    def kinematics(self, t):
+        """Position, velocity and acceleration over ground at ``t``: rows of (3,) vectors
+        (z = 0), shape (3, 3) for a float or (3, 3, m) for an array."""
+        t_array = np.atleast_1d(np.asarray(t, float))
+        first, last = self.time[0], self.time[-1]
+        inside = np.clip(t_array, first, last)
+        out = np.zeros((3, 3, t_array.size))
+        for axis, spline in enumerate(self._splines):
+            position, velocity = spline(inside), spline(inside, 1)
+            held = (t_array < first) | (t_array > last)
+            out[0, axis] = position + velocity * (t_array - inside)
+            out[1, axis] = velocity
+            out[2, axis] = np.where(held, 0.0, spline(inside, 2))
+        return out[..., 0] if np.ndim(t) == 0 else out
+
+    @property
+    def initial_speed(self) -> float:
+        """The towing point's speed at ``t = 0``, m/s."""
+        velocity = self.kinematics(0.0)[1]
+        return float(math.hypot(velocity[0], velocity[1]))
+
+    @property
+    def initial_heading(self) -> float:
+        """The track's direction at ``t = 0`` (0 if it starts at rest), rad."""
+        velocity = self.kinematics(0.0)[1]
+        return float(math.atan2(velocity[1], velocity[0])) if velocity.any() else 0.0
+
+
+@lru_cache(maxsize=64)
+def _track_splines(times, xs, ys):
+    from scipy.interpolate import PchipInterpolator
+
+    return tuple(PchipInterpolator(np.asarray(times), np.asarray(v)) for v in (xs, ys))
+
+
+class ShipPath:
+    """The towing point's motion over ground: a speed history along a heading that a turn
+    may change, or a track. The frame of a towed line's supports translates with it.
+
+    Parameters
+    ----------
+    profile : SpeedProfile
+    heading : float
+        Initial heading, rad.
+    turn : Turn, optional
+    track : Track, optional
+        Replaces the speed profile, the heading and the turn.
+    """
+
+    def __init__(self, profile: SpeedProfile, heading: float, turn=None, track=None):
+        self.profile, self.heading, self.turn, self.track = profile, heading, turn, track
+
+    @property
+    def straight(self) -> bool:
+        """True when the heading never changes."""
+        return self.turn is None and self.track is None
+
+    @property
+    def breakpoints(self) -> tuple[float, ...]:
+        """Times (s) where the acceleration jumps."""
+        if self.track is not None:
+            return tuple(b for b in (self.track.time[0], self.track.time[-1]) if b > 0)
+        turn = () if self.turn is None else (self.turn.start, self.turn.start + self.turn.duration)
+        return tuple(sorted({*self.profile.breakpoints, *(b for b in turn if b > 0)}))
+
+    def kinematics(self, t):
+        """Velocity and acceleration over ground at ``t`` (s): two (3,) arrays, m/s, m/s^2."""
+        if self.track is not None:
+            _, velocity, acceleration = self.track.kinematics(float(t))
+            return velocity, acceleration
+        heading, rate = self._heading(float(t))
+        speed, dv = float(self.profile.speed(t)), float(self.profile.acceleration(t))
+        along = np.array([math.cos(heading), math.sin(heading), 0.0])
+        across = np.array([-along[1], along[0], 0.0])
+        return speed * along, dv * along + speed * rate * across  # tangential, centripetal
+
+    def _heading(self, t: float) -> tuple[float, float]:
+        if self.turn is None:
+            return self.heading, 0.0
+        change, rate = self.turn.heading_change(t)
+        return self.heading + float(change), float(rate)
+
+    def speed(self, t) -> np.ndarray:
+        """The towing point's speed over ground at times ``t`` (array), m/s."""
+        return np.array([np.linalg.norm(self.kinematics(u)[0]) for u in np.atleast_1d(t)])
+
+    def position(self, times) -> np.ndarray:
+        """The towing point's displacement over ground since ``t = 0`` at increasing
+        ``times`` (s, from 0), shape (m, 3), m: the track's own, or the velocity integrated
+        (Simpson's rule on a grid ten times finer than the times' spacing)."""
+        times = np.asarray(times, float)
+        if self.track is not None:
+            return self.track.kinematics(times)[0].T - self.track.kinematics(0.0)[0]
+        from scipy.integrate import cumulative_simpson
+
+        count = 10 * max(len(times) - 1, 1) + 1
+        grid = np.union1d(np.linspace(0.0, float(times[-1]), count), times)
+        velocity = np.array([self.kinematics(u)[0] for u in grid])
+        path = cumulative_simpson(velocity, x=grid, axis=0, initial=0.0)
+        return path[np.searchsorted(grid, times)]

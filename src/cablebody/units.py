@@ -61,6 +61,7 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "volume": ("m^3", '"0.2 m^3"'),
     "time": ("s", '"60 s"'),
     "angle": ("rad", '"10 deg"'),
+    "angular_rate": ("rad/s", '"0.5 deg/s"'),
     "moment_of_inertia": ("kg*m^2", '"2.5 kg*m^2"'),
     "dimensionless": ("", "0.5"),
 }
@@ -260,5 +261,6 @@ Area = quantity("area")
 Volume = quantity("volume")
 Time = quantity("time")
 Angle = quantity("angle")
+AngularRate = quantity("angular_rate")
 MomentOfInertia = quantity("moment_of_inertia")
 Dimensionless = quantity("dimensionless")

@@ -1,10 +1,12 @@
-"""``cablebody transient CASE``: the towed cable in the time domain through a manoeuvre."""
+"""``cablebody transient CASE``: any line in the time domain (a manoeuvre, a turn, a moving
+top end, slack and snap, the seabed)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
+import numpy as np
 import typer
 
 from .common import (
@@ -19,37 +21,54 @@ from .common import (
     new_figure,
     one_line_errors,
     significant,
+    writing,
 )
 
 if TYPE_CHECKING:
-    from ..transient.result import TransientResult
+    from ..transient.result import History
 
-__all__ = ["FIGURES", "command", "format_summary", "write_plots"]
+__all__ = ["FIGURES", "command", "format_summary", "write_animation", "write_plots"]
 
 #: The figures ``--plot DIR`` writes, each as ``<case>_<figure>.png``.
 FIGURES = ("top_tension", "angles", "snapshots", "overview")
 
 
-def format_summary(result: TransientResult, source: str | Path) -> str:
-    """The readable summary printed by ``cablebody transient`` (no newline at the end)."""
+def format_summary(result: History, source: str | Path) -> str:
+    """The readable summary printed by ``cablebody transient`` (no newline at the end): the
+    top tension, each joint's tension range, the events."""
     summary = result.summary()
     lines = [
         f"{source}: {result.elements} elements, {summary['end_time']:g} s simulated by "
-        f"{result.method} ({result.evaluations.get('nfev', 0)} right-hand sides, "
-        f"{result.wall_time:.3g} s)",
+        f"{result.method} ({result.effort}, {result.wall_time:.3g} s)",
         f"  final top tension     {significant(summary['final_top_tension']):>12} N   angle "
         f"{summary['final_top_angle']:.5f} rad",
         f"  top tension range     {significant(summary['min_top_tension']):>12} N to "
         f"{significant(summary['max_top_tension'])} N",
+        f"  largest tension       {significant(summary['max_tension']):>12} N   (anywhere)",
         f"  settling time         {significant(summary['settling_time'], 4):>12} s   (within "
         "1 % of the final top tension from then on)",
     ]
-    for event in result.slack_events:
-        lines.append("  warning: " + event.describe(result.elements, result.case.cable.length))
+    if summary["top_tension_y"]:
+        lines.append(f"  final top tension y   {significant(summary['top_tension_y']):>12} N")
+    joint_tension = result.joint_tension
+    for index, joint in enumerate(result.joints):
+        values = joint_tension[:, index]
+        values = values[np.isfinite(values)]
+        label = joint.name if joint.kind == "joint" else f"{joint.kind} {joint.name!r}"
+        lines.append(
+            f"  {label} at s = {joint.s:.5g} m: tension "
+            f"{significant(float(values.min()))} N to {significant(float(values.max()))} N"
+        )
+    lines += [f"  {line}" for line in result.event_lines()]
+    if summary["min_seabed_clearance"] is not None:
+        lines.append(
+            f"  lowest seabed clearance {significant(summary['min_seabed_clearance'])} m "
+            "(negative: the contact's penetration)"
+        )
     return "\n".join(lines)
 
 
-def write_plots(result: TransientResult, plot: PlotTarget, times=None) -> list[Path]:
+def write_plots(result: History, plot: PlotTarget, times=None) -> list[Path]:
     """Write :data:`FIGURES` (``<case>_<figure>.png``); returns the paths."""
     from ..plotting.transient import (
         plot_angles,
@@ -76,6 +95,36 @@ def write_plots(result: TransientResult, plot: PlotTarget, times=None) -> list[P
     figure.savefig(path, dpi=100)
     paths.append(path)
     return paths
+
+
+def write_animation(result: History, path: Path, frames: int = 60) -> Path:
+    """An animated GIF of the line's shape (x and z in the supports' frame, the top end at
+    the right), about ``frames`` output times spread over the run, written with
+    matplotlib's :class:`~matplotlib.animation.PillowWriter`."""
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    picks = np.unique(np.linspace(0, result.time.size - 1, frames).round().astype(int))
+    x, z = result.position[..., 0], result.position[..., 2]
+    figure = new_figure((6, 5))
+    ax = figure.add_subplot()
+    ax.set(xlim=_padded(x), ylim=_padded(z), xlabel="x (m)", ylabel="z (m, up)")
+    (shape,) = ax.plot([], [], "-o", markersize=2)
+    label = ax.set_title("")
+
+    def draw(index):
+        shape.set_data(x[index], z[index])
+        label.set_text(f"{path.stem}: t = {result.time[index]:.1f} s")
+        return shape, label
+
+    animation = FuncAnimation(figure, draw, frames=picks, blit=False)
+    animation.save(path, writer=PillowWriter(fps=12))
+    return path
+
+
+def _padded(values: np.ndarray) -> tuple[float, float]:
+    low, high = float(values.min()), float(values.max())
+    pad = 0.05 * max(high - low, 1.0)
+    return low - pad, high + pad
 
 
 def command(
@@ -106,9 +155,20 @@ def command(
             "--json",
             metavar=FLAG,
             help="Print final_top_tension (N), final_top_angle (rad), max_top_tension, "
-            "min_top_tension (N) and settling_time (s) as JSON.",
+            "min_top_tension (N), settling_time (s), max_tension (anywhere, N), "
+            "top_tension_y (final, N), snap_events (time, arc_length, peak_tension), "
+            "min_seabed_clearance (m, null without a seabed) and more as JSON.",
         ),
     ] = False,
+    animate: Annotated[
+        Path | None,
+        typer.Option(
+            "--animate",
+            metavar="FILE",
+            help="Write an animated GIF of the line's shape over the run to FILE.",
+            show_default=False,
+        ),
+    ] = None,
     elements: Annotated[
         int | None,
         typer.Option(
@@ -128,21 +188,22 @@ def command(
         str | None,
         typer.Option(
             "--method",
-            help="Override [simulation] method (RK45, DOP853, Radau, LSODA).",
+            help="Override [simulation] method (auto, lumped, RK45, DOP853, Radau, LSODA).",
             show_default=False,
         ),
     ] = None,
 ) -> None:
-    """Transient of the towed cable in CASE while the ship changes speed.
+    """Transient of the line in CASE: towed, tethered or moored, from its equilibrium.
 
-    The tow speed of the case may be a profile (constant, linear, parabolic or a table of
-    times and speeds); [simulation] sets the number of elements, the end time, the output
-    interval, the integrator and its tolerances. The run starts from the steady tow at the
-    initial speed. Angles follow the statics: tangent from the horizontal, pointing from
-    the free end to the towing point.
+    A tow's speed may be a profile (constant, linear, parabolic or a table of times and
+    speeds), with a turn or a track; [motion] moves the top end; [simulation] sets the
+    model (method), the number of elements, the end time, the output interval and the
+    tolerances. Angles follow the statics: tangent from the horizontal, pointing from the
+    bottom end to the top. A run that cannot go on is an error (exit code 1).
     """
     target = check_plot_target(plot, case_file, figures=None)
     check_output_file(out)
+    check_output_file(animate, "--animate")
     case = load_case_or_fail(case_file)
     from ..transient import transient
 
@@ -164,3 +225,6 @@ def command(
             draw=lambda where: write_plots(result, where, times=snapshot),
             out=out,
         )
+        if animate is not None:
+            with writing(animate):
+                write_animation(result, animate)

@@ -4,7 +4,9 @@ Vaz & Patel's HA manoeuvre: Hopland's heavy armoured cable (the embedded case
 ``hopland_HA_0.566``) with the ship accelerating linearly from 0.566 to 1.235 m/s over
 120 s, from t = 60 s; 1200 s simulated. The report shows the top tension, element angles
 and cable shapes, and puts Vaz & Patel's Table 2 and our statics at the final speed beside
-the final state.
+the final state. Then the lumped-mass engine's examples (:data:`EXAMPLES`), each run
+briefly: a moored buoy in heave, an ROV umbilical under a heaving ship, a turning tow, a
+tether that goes slack and snaps.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Any
 from ..errors import CablebodyError
 from ..io.embedded import embedded_case
 
-__all__ = ["MANOEUVRE", "transient_section"]
+__all__ = ["EXAMPLES", "MANOEUVRE", "transient_section"]
 
 #: The embedded case the section starts from, and the manoeuvre applied to it.
 BASE_CASE = "hopland_HA_0.566"
@@ -35,47 +37,61 @@ MANOEUVRE = {
 }
 #: The cable and final speed (m/s) of the manoeuvre in Vaz & Patel's Table 2.
 TABLE2_FINAL_STATE = ("HA", 1.235)
+#: The lumped-mass examples the section runs, with the simulated time of the demo (s):
+#: long enough to show the motion, short enough for a few seconds each.
+EXAMPLES = {
+    "moored_buoy_heave": 15.0,
+    "rov_umbilical_heave": 12.0,
+    "turning_tow": 1200.0,
+    "slack_snap_tether": 9.0,
+}
 
 
 def transient_section(directory: Path, names: Sequence[str]):
-    """The HA manoeuvre's histories and shapes (when its base case is among ``names``)."""
+    """The HA manoeuvre's histories and shapes (when its base case is among ``names``),
+    then the lumped-mass examples."""
+    from .demo import SectionResult
+
+    lines, summaries, figures, failures = _manoeuvre(directory, names)
+    more = _examples(summaries, failures)
+    return SectionResult(
+        "transient", summaries, "\n".join([*lines, *more]), tuple(figures), tuple(failures)
+    )
+
+
+def _manoeuvre(directory: Path, names: Sequence[str]):
+    """The HA manoeuvre: report lines, summaries, figures, failures."""
     from ..statics import statics
     from ..transient import transient
-    from .demo import SectionResult, case_progress
+    from .demo import case_progress, record_failure
     from .figures import save_figures, transient_figures
     from .reference import vaz_patel_table2
 
     lines = ["## Transient (Vaz & Patel)", ""]
+    summaries: dict[str, Any] = {}
+    failures: list[str] = []
     if BASE_CASE not in names:
         lines.append(f"Not run: its case {BASE_CASE} was not selected.")
-        return SectionResult("transient", {}, "\n".join(lines))
+        return lines, summaries, [], failures
     name = "hopland_HA_accelerating_linear"
-    try:
-        with case_progress(1, 1, name, "transient") as progress:
-            try:
-                case = embedded_case(BASE_CASE).replace(MANOEUVRE)
-                run = transient(case)
-                final = statics(case.replace({"tow.speed": "1.235 m/s"}))
-            except CablebodyError:
-                progress["status"] = "failed"
-                raise
-            drawn = transient_figures(run, name, kinds=("overview", "top_tension"))
-            figures = save_figures(drawn, directory, name)
-    except CablebodyError as error:
-        message = " ".join(str(error).split())
-        lines.append(f"* {name}: failed: {message}")
-        return SectionResult(
-            "transient",
-            {name: {"error": message}},
-            "\n".join(lines),
-            failures=(f"{name}: transient failed: {message}",),
-        )
+    with case_progress(1, 1, name, "transient") as progress:
+        try:
+            case = embedded_case(BASE_CASE).replace(MANOEUVRE)
+            run = transient(case)
+            final = statics(case.replace({"tow.speed": "1.235 m/s"}))
+        except CablebodyError as error:
+            message = record_failure(progress, name, "transient", error, summaries, failures)
+            lines.append(f"* {name}: failed: {message}")
+            return lines, summaries, [], failures
+        drawn = transient_figures(run, name, kinds=("overview", "top_tension"))
+        figures = save_figures(drawn, directory, name)
     summary: dict[str, Any] = run.summary()
     summary["statics_final_top_tension"] = final.top_tension
     summary["statics_final_top_angle"] = final.top_angle
     angle, tension = vaz_patel_table2()[TABLE2_FINAL_STATE]
     summary["vaz_patel_final_top_tension"] = tension
     summary["vaz_patel_final_angle"] = angle
+    summaries[name] = summary
     lines += [
         f"Hopland's HA cable, {run.elements} elements; the ship accelerates linearly from "
         "0.566 to 1.235 m/s between t = 60 s and 180 s (Vaz & Patel eq. 14a, Fig. 7). "
@@ -94,4 +110,35 @@ def transient_section(directory: Path, names: Sequence[str]):
         "",
         *(f"![{path.stem}]({path.name})" for path in figures),
     ]
-    return SectionResult("transient", {name: summary}, "\n".join(lines), tuple(figures))
+    return lines, summaries, list(figures), failures
+
+
+def _examples(summaries: dict, failures: list[str]) -> list[str]:
+    """Run :data:`EXAMPLES` briefly; their report lines (summaries and failures added)."""
+    from ..transient import transient
+    from .demo import case_progress, record_failure
+
+    lines = [
+        "",
+        "### The lumped-mass engine's examples",
+        "",
+        "Each run briefly (`cablebody transient examples/<name>.toml` runs it whole).",
+        "",
+        "| example | simulated (s) | top tension (N) | largest tension (N) | snaps | steps |",
+        "| --- | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for index, (name, end_time) in enumerate(EXAMPLES.items(), start=1):
+        with case_progress(index, len(EXAMPLES), name, "transient") as progress:
+            try:
+                run = transient(embedded_case(name), end_time=end_time)
+            except CablebodyError as error:
+                message = record_failure(progress, name, "transient", error, summaries, failures)
+                lines.append(f"| {name} | failed: {message} | | | | |")
+                continue
+        summary = summaries[name] = run.summary()
+        lines.append(
+            f"| {name} | {end_time:g} | {summary['min_top_tension']:.0f} to "
+            f"{summary['max_top_tension']:.0f} | {summary['max_tension']:.0f} | "
+            f"{len(summary['snap_events'])} | {summary['steps']} |"
+        )
+    return lines

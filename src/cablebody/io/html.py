@@ -147,7 +147,7 @@ def _summary(obj: Any) -> dict[str, Any]:
     """What ``cablebody <analysis> --json`` prints of a result: its ``summary()``; for a
     line's statics (a result with ``joints``), also its lateral layback and the table of
     its joints and attachments (:func:`cablebody.io.statics.statics_summary`)."""
-    if hasattr(obj, "joints"):
+    if hasattr(obj, "joints") and hasattr(obj, "layback_y"):
         from .statics import statics_summary
 
         return statics_summary(obj)

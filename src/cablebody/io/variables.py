@@ -91,6 +91,10 @@ _TRANSIENT = {
     "top_tension": Variable("N", "magnitude of the top tension"),
     "top_tension_horizontal": Variable("N", "horizontal component of the top tension"),
     "top_tension_vertical": Variable("N", "vertical component of the top tension"),
+    **{
+        f"top_tension_{axis}": Variable("N", f"{axis} of the pull of the top support on the line")
+        for axis in "xyz"
+    },
     "top_angle": Variable("rad", "angle of the top tension from +x"),
     "ship_speed": Variable("m/s", "tow speed"),
     "ship_distance": Variable("m", "distance run by the ship since t = 0"),
@@ -196,6 +200,14 @@ SUMMARY_UNITS = MappingProxyType(
         "frequencies": "1",
         # transient
         "final_top_tension": "N",
+        "max_tension": "N",
+        "top_tension_y": "N",
+        "min_seabed_clearance": "m",
+        "max_snap_tension": "N",
+        "top_tension_amplitude": "N",
+        "arc_length": "m",
+        "peak_tension": "N",
+        "steps": "1",
         "final_top_angle": "rad",
         "max_top_tension": "N",
         "min_top_tension": "N",

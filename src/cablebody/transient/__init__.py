@@ -1,11 +1,15 @@
-"""Transient: the towed cable in the time domain while the ship changes speed.
+"""Transient: any line in the time domain, from its equilibrium.
 
-Vaz & Patel's linked-element model (:mod:`.model`), started from its exact steady tow at
-the initial speed (:mod:`.equilibrium`), integrated by scipy's ``solve_ivp``
-(:mod:`.integrators`, :mod:`.solver`) under a speed history
-(:mod:`cablebody.speed_profiles`), giving a :class:`TransientResult` (:mod:`.result`).
-The verb is :func:`transient` (``cablebody.transient`` is this package made callable).
-Theory: ``docs/theory/transient.md``.
+Two models behind one verb, :func:`transient` (``cablebody.transient`` is this package
+made callable), chosen by ``[simulation] method`` (:mod:`.engine`): the 3D lumped-mass
+engine (:mod:`.lumped`: towed, tethered and two-point lines, composite, stretch, slack
+and snap, the seabed, a moving top, turns and tracks; generalised-alpha with banded
+Newton solves, ``docs/theory/transient_lumped.md``), and Vaz & Patel's planar
+linked-element model of the towed cable (:mod:`.model`, started from its exact steady tow
+at the initial speed, :mod:`.equilibrium`, integrated by scipy's ``solve_ivp``,
+:mod:`.integrators`, :mod:`.solver`; ``docs/theory/transient.md``). Both results,
+:class:`LumpedResult` and :class:`TransientResult` (:mod:`.result`), keep one contract
+(:class:`History`).
 """
 
 from ..settings.simulation import SimulationSettings
@@ -21,7 +25,8 @@ from ..speed_profiles import (
 from ..verbs import callable_package
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import INTEGRATORS
-from .result import SlackEvent, TransientResult
+from .lumped import LumpedResult
+from .result import History, SlackEvent, TransientResult
 from .solver import transient
 
 __all__ = [
@@ -29,7 +34,9 @@ __all__ = [
     "SPEED_PROFILES",
     "ConstantSpeed",
     "FunctionSpeed",
+    "History",
     "LinearRamp",
+    "LumpedResult",
     "ParabolicRamp",
     "SimulationSettings",
     "SlackCableError",

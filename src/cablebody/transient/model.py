@@ -117,23 +117,25 @@ class LinkedElementModel:
 
         Reads the case's SI record (:func:`cablebody.line.line_of`). The model is the
         planar, inextensible, uniform towed cable of Vaz & Patel: a composite line, an
-        attachment or a stream out of the x-z plane is refused (the general time domain is
-        issue 11's).
+        attachment or a stream out of the x-z plane is refused: ``method = "lumped"`` runs
+        those (:mod:`cablebody.transient.lumped`).
         """
         if case.tow is None:
             raise NotApplicableError(
-                "the transient is for towed cases: the case needs a [tow] section"
+                "the linked-element model is for towed cases: use method = 'lumped' (or 'auto') "
+                "for a tethered or two-point line"
             )
         line = line_of(case)
         if not line.is_uniform:
             raise NotApplicableError(
-                "the transient models a uniform towed cable: this line has "
-                f"{len(line.sections)} section(s) and {len(line.attachments)} attachment(s)"
+                "the linked-element model is for a uniform towed cable: this line has "
+                f"{len(line.sections)} section(s) and {len(line.attachments)} attachment(s); "
+                "use method = 'lumped' (or 'auto')"
             )
         if not line.planar:
             raise NotApplicableError(
-                "the transient models a tow in the vertical x-z plane: this case's stream "
-                "or tow heading is not along x"
+                "the linked-element model is for a tow in the vertical x-z plane: this case's "
+                "stream or tow heading is not along x; use method = 'lumped' (or 'auto')"
             )
         section, body = line.sections[0], line.end_body
         gravity = line.gravity

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from ..case import Case
     from ..settings.simulation import SimulationSettings
 
-__all__ = ["SlackEvent", "TransientResult", "settling_time"]
+__all__ = ["History", "SlackEvent", "TransientResult", "settling_time"]
 
 
 @dataclass(frozen=True)
@@ -83,8 +83,125 @@ def settling_time(time: np.ndarray, values: np.ndarray, band: float = 0.01) -> f
     return float(t0 + fraction * (t1 - t0))
 
 
+class History:
+    """What every transient result gives, whichever model ran it: the top tension's
+    magnitude and angle, the summary of ``cablebody transient --json``, the plots.
+
+    A result class provides ``case``, ``time``, ``top_tension_x``, ``top_tension_y``,
+    ``top_tension_z`` (the pull of the top support on the line, N), ``tension`` (element
+    mid-points, N), ``slack_events``, ``snap_events``, ``min_seabed_clearance``, ``method``,
+    ``elements``, and the arrays the plots read (``angle``, ``x``, ``z``, ``x_earth``,
+    ``ship_speed``, ``element_arc_length``).
+    """
+
+    @property
+    def top_tension(self) -> np.ndarray:
+        """Magnitude of the top tension, N, shape (m,)."""
+        return np.hypot(np.hypot(self.top_tension_x, self.top_tension_y), self.top_tension_z)
+
+    @property
+    def top_angle(self) -> np.ndarray:
+        """Angle of the top tension from the horizontal, rad, (m,): from +x in the statics'
+        convention, ``atan2(T_z, T_x)``, while it stays in the x-z plane; its elevation
+        above the horizontal, ``atan2(T_z, hypot(T_x, T_y))``, once it leaves it."""
+        if not np.any(self.top_tension_y):
+            return np.arctan2(self.top_tension_z, self.top_tension_x)
+        return np.arctan2(self.top_tension_z, np.hypot(self.top_tension_x, self.top_tension_y))
+
+    @property
+    def max_tension(self) -> float:
+        """The largest tension anywhere in the line over the run, N."""
+        return float(max(np.max(self.tension), np.max(self.top_tension)))
+
+    def summary(self) -> dict[str, Any]:
+        """The keys of ``cablebody transient --json`` (SI: N, rad, m, s): the top tension's
+        final value, angle and range, the settling time, the largest tension anywhere, the
+        final lateral top tension, the slack and snap events, the lowest seabed clearance
+        (None without a seabed)."""
+        top = self.top_tension
+        return {
+            "final_top_tension": float(top[-1]),
+            "final_top_angle": float(self.top_angle[-1]),
+            "max_top_tension": float(top.max()),
+            "min_top_tension": float(top.min()),
+            "settling_time": settling_time(self.time, top),
+            "end_time": float(self.time[-1]),
+            "elements": self.elements,
+            "method": self.method,
+            "slack_events": sum(event.going_slack for event in self.slack_events),
+            "max_tension": self.max_tension,
+            "top_tension_y": float(self.top_tension_y[-1]),
+            "snap_events": [
+                {"time": e.time, "arc_length": e.arc_length, "peak_tension": e.peak_tension}
+                for e in self.snap_events
+            ],
+            "min_seabed_clearance": self.min_seabed_clearance,
+        }
+
+    def event_lines(self) -> list[str]:
+        """The events in words, one line each: slack, every snap, seabed contact."""
+        lines = []
+        going = [event for event in self.slack_events if event.going_slack]
+        if going:
+            first = going[0]
+            lines.append(
+                f"warning: {len(going)} element(s) went slack, the first at t = "
+                f"{first.time:.6g} s, s = {first.arc_length:.4g} m from the bottom end"
+            )
+        lines += [
+            f"snap at t = {e.time:.6g} s, s = {e.arc_length:.4g} m: peak tension "
+            f"{e.peak_tension:.6g} N at t = {e.peak_time:.6g} s, s = {e.peak_arc_length:.4g} m"
+            for e in self.snap_events
+        ]
+        if self.contact_events:
+            down = sum(event.touching for event in self.contact_events)
+            lines.append(
+                f"seabed: {down} touch-down(s), {len(self.contact_events) - down} lift-off(s)"
+            )
+        return lines
+
+    def _repr_html_(self) -> str:
+        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
+        from ..io.html import to_html
+
+        return to_html(self)
+
+    def plot(self, ax=None, kind: str = "overview", **kwargs):
+        """Draw the run with :mod:`cablebody.plotting.transient`; writes nothing.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes or Figure, optional
+            Where to draw; a new pyplot figure if not given. The overview needs a Figure:
+            given a single Axes, it draws the top tension there (``kind="top_tension"``).
+        kind : {"overview", "top_tension", "angles", "snapshots"}
+            ``"overview"``: the three panels on one figure
+            (:func:`~cablebody.plotting.transient.plot_transient`), returns an array of
+            three Axes; the others one Axes each: top tension and tow speed against time
+            (:func:`~cablebody.plotting.transient.plot_top_tension`), element angles
+            (:func:`~cablebody.plotting.transient.plot_angles`), line shapes at chosen
+            times (:func:`~cablebody.plotting.transient.plot_snapshots`, ``times=``).
+        **kwargs
+            Passed to that function (e.g. ``title="case name"``, ``times=[0, 200]``).
+        """
+        from ..plotting import transient as plots
+
+        functions = {
+            "overview": plots.plot_transient,
+            "top_tension": plots.plot_top_tension,
+            "angles": plots.plot_angles,
+            "snapshots": plots.plot_snapshots,
+        }
+        if kind not in functions:
+            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
+        if kind == "overview" and hasattr(ax, "plot"):  # one Axes: the one-panel history
+            kind = "top_tension"
+            kwargs.pop("times", None)
+        return functions[kind](self, ax=ax, **kwargs)
+
+
 @dataclass(frozen=True)
-class TransientResult:
+class TransientResult(History):
     """Histories of a towed cable while the ship changes speed.
 
     Attributes
@@ -152,77 +269,54 @@ class TransientResult:
 
     # ----------------------------------------------------------------- derived histories
     @property
-    def top_tension(self) -> np.ndarray:
-        """Magnitude of the top tension, N, shape (m,)."""
-        return np.hypot(self.top_tension_x, self.top_tension_z)
+    def top_tension_y(self) -> np.ndarray:
+        """The planar model's lateral top tension: zero, N, shape (m,)."""
+        return np.zeros_like(self.top_tension_x)
 
     @property
-    def top_angle(self) -> np.ndarray:
-        """Angle of the top tension from the horizontal (statics convention), rad, (m,)."""
-        return np.arctan2(self.top_tension_z, self.top_tension_x)
+    def position(self) -> np.ndarray:
+        """Node positions ``(x, y, z)`` in the ship frame, m, shape (m, n + 1, 3)."""
+        return np.stack([self.x, np.zeros_like(self.x), self.z], axis=-1)
+
+    @property
+    def top_position(self) -> np.ndarray:
+        """The towing point in the ship frame, m, shape (m, 3)."""
+        return self.position[:, -1]
+
+    @property
+    def joints(self) -> tuple:
+        """The uniform cable has no joints or attachments."""
+        return ()
+
+    @property
+    def joint_tension(self) -> np.ndarray:
+        """Tension below and above each joint: none, shape (m, 0, 2)."""
+        return np.zeros((len(self.time), 0, 2))
+
+    #: The linked-element model has no stretch, seabed or snap (slack is an error or a
+    #: warning with its events).
+    snap_events = ()
+    contact_events = ()
+    min_seabed_clearance = None
 
     @property
     def x_earth(self) -> np.ndarray:
         """Node positions along x in the earth frame (origin: the towing point at t = 0)."""
         return self.x + self.ship_distance[:, None]
 
-    def summary(self) -> dict[str, Any]:
-        """The keys of ``cablebody transient --json`` (SI: N, rad, s)."""
-        top = self.top_tension
-        return {
-            "final_top_tension": float(top[-1]),
-            "final_top_angle": float(self.top_angle[-1]),
-            "max_top_tension": float(top.max()),
-            "min_top_tension": float(top.min()),
-            "settling_time": settling_time(self.time, top),
-            "end_time": float(self.time[-1]),
-            "elements": self.elements,
-            "method": self.method,
-            "slack_events": len(self.slack_events),
-        }
+    @property
+    def effort(self) -> str:
+        """What the integration cost, in words."""
+        return f"{self.evaluations.get('nfev', 0)} right-hand sides"
+
+    def event_lines(self) -> list[str]:
+        """Each zero-tension crossing in words (a warning: the model carried compression)."""
+        length = self.case.cable.length
+        return ["warning: " + event.describe(self.elements, length) for event in self.slack_events]
 
     # ----------------------------------------------------------------- output
-    def _repr_html_(self) -> str:
-        """The summary as an HTML table, for Jupyter (:func:`cablebody.io.html.to_html`)."""
-        from ..io.html import to_html
-
-        return to_html(self)
-
     def to_dataset(self) -> xr.Dataset:
         """The histories as an :class:`xarray.Dataset` over time, node and element."""
         from ..io.transient import transient_dataset
 
         return transient_dataset(self)
-
-    def plot(self, ax=None, kind: str = "overview", **kwargs):
-        """Draw the run with :mod:`cablebody.plotting.transient`; writes nothing.
-
-        Parameters
-        ----------
-        ax : matplotlib Axes or Figure, optional
-            Where to draw; a new pyplot figure if not given. The overview needs a Figure:
-            given a single Axes, it draws the top tension there (``kind="top_tension"``).
-        kind : {"overview", "top_tension", "angles", "snapshots"}
-            ``"overview"``: the three panels on one figure
-            (:func:`~cablebody.plotting.transient.plot_transient`), returns an array of
-            three Axes; the others one Axes each: top tension and tow speed against time
-            (:func:`~cablebody.plotting.transient.plot_top_tension`), element angles
-            (:func:`~cablebody.plotting.transient.plot_angles`), cable shapes at chosen
-            times (:func:`~cablebody.plotting.transient.plot_snapshots`, ``times=``).
-        **kwargs
-            Passed to that function (e.g. ``title="case name"``, ``times=[0, 200]``).
-        """
-        from ..plotting import transient as plots
-
-        functions = {
-            "overview": plots.plot_transient,
-            "top_tension": plots.plot_top_tension,
-            "angles": plots.plot_angles,
-            "snapshots": plots.plot_snapshots,
-        }
-        if kind not in functions:
-            raise ValueError(f"kind must be one of {', '.join(functions)}, got {kind!r}")
-        if kind == "overview" and hasattr(ax, "plot"):  # one Axes: the one-panel history
-            kind = "top_tension"
-            kwargs.pop("times", None)
-        return functions[kind](self, ax=ax, **kwargs)

@@ -1,10 +1,12 @@
-"""``transient(case)``: integrate the linked-element cable through the ship's manoeuvre.
+"""``transient(case)``: any line in the time domain, from its equilibrium.
 
-The *solver* of the transient: build the model (:mod:`~cablebody.transient.model`), start
-from its exact steady tow at the initial speed (:mod:`cablebody.transient.equilibrium`),
-integrate with ``scipy.integrate.solve_ivp`` (error control, dense output at the
-requested times), restarting at the speed profile's kinks, watch the tension for slack,
-and hand back a :class:`TransientResult`.
+The verb picks the model (:mod:`.engine`): the lumped-mass engine (:mod:`.lumped`) for
+any line, or Vaz & Patel's linked elements for the planar towed cable. For the latter it
+builds the model (:mod:`~cablebody.transient.model`), starts from its exact steady tow at
+the initial speed (:mod:`cablebody.transient.equilibrium`), integrates with
+``scipy.integrate.solve_ivp`` (error control, dense output at the requested times),
+restarting at the speed profile's kinks, watches the tension for slack, and hands back a
+:class:`TransientResult`.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from scipy.integrate import solve_ivp
 from ..errors import InputError
 from ..settings.simulation import SimulationSettings
 from ..verbs import apply_overrides, check_equilibrium
+from .engine import lumped_transient, uses_linked_elements
 from .equilibrium import discrete_equilibrium, statics_seed
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import integrator
@@ -31,6 +34,7 @@ from .result import SlackEvent, TransientResult
 if TYPE_CHECKING:
     from ..case import Case
     from ..statics import StaticsResult
+    from .lumped import LumpedResult
 
 __all__ = ["output_times", "transient"]
 
@@ -129,40 +133,57 @@ def transient(
     equilibrium: StaticsResult | None = None,
     initial_state=None,
     **overrides,
-) -> TransientResult:
-    """Integrate the towed cable of ``case`` through its ship speed history.
+) -> TransientResult | LumpedResult:
+    """Integrate the line of ``case`` in time from its equilibrium at ``t = 0``.
+
+    Towed, tethered and two-point lines, uniform or composite, planar or 3D: the ship's
+    speed history, heading, turn or track (``[tow]``), a prescribed motion of the top end
+    (``[motion]``), stretch, slack and snap, the seabed.
 
     Parameters
     ----------
     case : Case
-        A towed case; ``[tow] speed`` may be a profile (constant, linear, parabolic, table,
-        or a Python callable). ``[simulation]`` gives the settings.
+        Any case; ``[tow] speed`` may be a profile (constant, linear, parabolic, table, or
+        a Python callable). ``[simulation]`` gives the settings and the model (``method``:
+        :mod:`cablebody.transient.engine`).
     equilibrium : StaticsResult, optional
-        The statics of ``case`` (at the initial speed), if already solved: the first guess
-        of the discrete model's exact steady tow.
-    initial_state : (angles, rates), optional
-        Element angles (rad) and rates (rad/s), each shape ``(n,)`` from the free end up.
-        Default: the discrete model's exact steady tow at the initial speed.
+        The statics of ``case`` (at the initial conditions), if already solved: the first
+        guess of the discrete model's own equilibrium.
+    initial_state : optional
+        Linked elements: ``(angles, rates)``, element angles (rad) and rates (rad/s), each
+        shape ``(n,)`` from the free end up (default: the discrete model's exact steady
+        tow at the initial speed). Lumped masses: node velocities ``(n + 1, 3)`` (m/s,
+        bottom to top) given to the line at its equilibrium, a push.
     **overrides
         Overrides of the case's ``[simulation]`` settings (:class:`SimulationSettings`:
-        ``elements=40``, ``end_time="900 s"``, ``method="RK45"``, ...), units allowed.
+        ``elements=40``, ``end_time="900 s"``, ``method="lumped"``, ...), units allowed.
 
     Returns
     -------
-    TransientResult
+    TransientResult or LumpedResult
+        The linked elements' or the lumped masses' histories, with the same contract
+        (:class:`cablebody.transient.result.History`).
 
     Raises
     ------
     SlackCableError
-        The tension fell below zero and ``slack = "error"`` (the message says when, where).
+        Linked elements: the tension fell below zero and ``slack = "error"`` (the message
+        says when, where).
     TransientError
-        The integration failed (with the time and the integrator's reason).
-    CaseError
-        A setting is wrong.
+        The integration failed or cannot go on (with the time and the reason).
+    CaseError, InputError
+        A setting is wrong, or the model named cannot run this case.
     """
     case = apply_overrides(case, "transient", overrides)
     check_equilibrium(case, equilibrium)
     config = case.simulation or SimulationSettings()
+    if not uses_linked_elements(case, config):
+        return lumped_transient(case, config, equilibrium, initial_velocity=initial_state)
+    return _linked_transient(case, config, equilibrium, initial_state)
+
+
+def _linked_transient(case, config, equilibrium, initial_state) -> TransientResult:
+    """Vaz & Patel's linked elements through the ship's speed history (module docs)."""
     model = LinkedElementModel.from_case(case, config.elements)
     n = model.elements
     state = _initial_state(model, case, initial_state, equilibrium)

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ...io.datasets import labelled_dataset, provenance_attrs
+from ...io.transient import scalar_attrs
 from ...io.variables import Variable
 
 if TYPE_CHECKING:
@@ -35,7 +36,11 @@ DECLARED = {
     "tension_bottom_end": Variable("N", "effective tension at the element's bottom end"),
     "tension_top_end": Variable("N", "effective tension at the element's top end"),
     **{
-        f"top_force_{axis}": Variable("N", f"{axis} of the pull of the top support on the line")
+        f"top_{axis}": Variable("m", f"{axis} of the top end, in the supports' frame")
+        for axis in "xyz"
+    },
+    **{
+        f"frame_{axis}": Variable("m", f"{axis} displacement of the supports' frame over ground")
         for axis in "xyz"
     },
     **{
@@ -71,7 +76,8 @@ def lumped_dataset(result: LumpedResult) -> xr.Dataset:
         lengths ``s_node``, ``s_element``, ``joint_s`` (m) and ``joint_kind``,
         ``joint_name``. Variables: ``x``, ``y``, ``z`` (time, node; m); ``tension``,
         ``tension_bottom_end``, ``tension_top_end`` (time, element; N); ``top_tension``,
-        ``top_force_x/y/z``, ``bottom_force_x/y/z`` (time; N); ``tension_below``,
+        ``top_tension_x/y/z``, ``bottom_force_x/y/z`` (time; N); ``top_x/y/z`` (the top
+        end, m) and, for a moving frame, ``frame_x/y/z`` (its displacement, m); ``tension_below``,
         ``tension_above`` (time, joint; N); the snap events' ``snap_time``, ``snap_s``,
         ``snap_peak_tension``, ``snap_peak_time``, ``snap_peak_s``. Global attributes: the
         summary's numbers, the settings (JSON), ``conventions`` and the provenance.
@@ -90,9 +96,13 @@ def lumped_dataset(result: LumpedResult) -> xr.Dataset:
         "top_tension": ("time", result.top_tension),
         "tension_below": (tj, joint_tension[..., 0]),
         "tension_above": (tj, joint_tension[..., 1]),
-        **{f"top_force_{a}": ("time", result.top_force[:, i]) for i, a in enumerate("xyz")},
+        **{f"top_tension_{a}": ("time", result.top_force[:, i]) for i, a in enumerate("xyz")},
+        **{f"top_{a}": ("time", result.top_position[:, i]) for i, a in enumerate("xyz")},
         **{f"bottom_force_{a}": ("time", result.bottom_force[:, i]) for i, a in enumerate("xyz")},
     }
+    if result.frame_position is not None:
+        for i, a in enumerate("xyz"):
+            data[f"frame_{a}"] = ("time", result.frame_position[:, i])
     snaps = result.snap_events
     for name, field in (
         ("snap_time", "time"),
@@ -114,10 +124,9 @@ def lumped_dataset(result: LumpedResult) -> xr.Dataset:
         "joint_name": ("joint", np.array([j.name for j in joints], str)),
         "snap": ("snap", np.arange(len(snaps))),
     }
-    summary = {key: value for key, value in result.summary().items() if value is not None}
     attrs = {
         "title": "cablebody lumped-mass transient",
-        **summary,
+        **scalar_attrs(result.summary()),
         "settings": json.dumps(dataclasses.asdict(result.settings)),
         "conventions": _CONVENTIONS,
         **provenance_attrs(result.case),

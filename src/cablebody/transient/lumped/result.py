@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..._frozen import freeze_arrays
+from ..result import History
 from .events import ContactEvent, SlackEvent, SnapEvent
 from .model import Joint, LumpedLine
 from .settings import LumpedSettings
@@ -72,8 +73,9 @@ def harmonic_amplitude(time, values, omega: float) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class LumpedResult:
-    """Histories of a lumped-mass run.
+class LumpedResult(History):
+    """Histories of a lumped-mass run (the contract of every transient result:
+    :class:`cablebody.transient.result.History`).
 
     Attributes
     ----------
@@ -100,6 +102,13 @@ class LumpedResult:
         contact's penetration), m; None without a seabed.
     statistics : dict
         ``steps``, ``rejected``, ``newton_iterations``, ``static_iterations``.
+    method : str
+        ``"lumped"``.
+    wall_time : float
+        Seconds the run took (for information; not part of the physics).
+    frame_position, frame_velocity : ndarray, shape (m, 3), or None
+        Displacement since ``t = 0`` and velocity over ground of the supports' frame (the
+        towing point's), m and m/s; None: the frame is the earth's.
     """
 
     case: Case
@@ -116,6 +125,10 @@ class LumpedResult:
     contact_events: tuple[ContactEvent, ...] = ()
     min_seabed_clearance: float | None = None
     statistics: dict[str, int] = field(default_factory=dict)
+    method: str = "lumped"
+    wall_time: float = float("nan")
+    frame_position: np.ndarray | None = field(default=None, repr=False)
+    frame_velocity: np.ndarray | None = field(default=None, repr=False)
 
     def __post_init__(self):
         freeze_arrays(self)
@@ -151,9 +164,93 @@ class LumpedResult:
         return self.model.joints
 
     @property
-    def top_tension(self) -> np.ndarray:
-        """Magnitude of the top force, N, shape (m,)."""
-        return np.linalg.norm(self.top_force, axis=1)
+    def top_tension_x(self) -> np.ndarray:
+        """x of the pull of the top support on the line, N, shape (m,)."""
+        return self.top_force[:, 0]
+
+    @property
+    def top_tension_y(self) -> np.ndarray:
+        """y of the pull of the top support on the line, N, shape (m,)."""
+        return self.top_force[:, 1]
+
+    @property
+    def top_tension_z(self) -> np.ndarray:
+        """z of the pull of the top support on the line, N, shape (m,)."""
+        return self.top_force[:, 2]
+
+    @property
+    def max_tension(self) -> float:
+        """The largest tension anywhere (element mid-points and ends) over the run, N."""
+        return float(max(self.tension.max(), self.end_tension.max()))
+
+    @property
+    def effort(self) -> str:
+        """What the integration cost, in words."""
+        return (
+            f"{self.statistics.get('steps', 0)} steps, "
+            f"{self.statistics.get('newton_iterations', 0)} Newton iterations"
+        )
+
+    @property
+    def top_position(self) -> np.ndarray:
+        """The top end (fairlead, towing point or tethered body) in the supports' frame,
+        m, shape (m, 3)."""
+        return self.position[:, -1]
+
+    @property
+    def x(self) -> np.ndarray:
+        """Node x in the supports' frame, m, shape (m, n + 1)."""
+        return self.position[..., 0]
+
+    @property
+    def y(self) -> np.ndarray:
+        """Node y in the supports' frame, m, shape (m, n + 1)."""
+        return self.position[..., 1]
+
+    @property
+    def z(self) -> np.ndarray:
+        """Node z, m, shape (m, n + 1)."""
+        return self.position[..., 2]
+
+    @property
+    def earth_position(self) -> np.ndarray:
+        """Node positions over ground (origin: the supports' frame at ``t = 0``), m,
+        shape (m, n + 1, 3)."""
+        if self.frame_position is None:
+            return self.position
+        return self.position + self.frame_position[:, None, :]
+
+    @property
+    def x_earth(self) -> np.ndarray:
+        """Node x over ground, m, shape (m, n + 1)."""
+        return self.earth_position[..., 0]
+
+    @property
+    def ship_speed(self) -> np.ndarray:
+        """Speed of the supports' frame over ground (the tow's), m/s, shape (m,)."""
+        if self.frame_velocity is None:
+            return np.zeros(len(self.time))
+        return np.linalg.norm(self.frame_velocity, axis=1)
+
+    @property
+    def angle(self) -> np.ndarray:
+        """Element angles from the horizontal, rad, shape (m, n): from +x, ``atan2(t_z,
+        t_x)``, for a line in the x-z plane (the statics' convention), the tangent's
+        elevation otherwise."""
+        chord = np.diff(self.position, axis=1)
+        if not np.any(chord[..., 1]):
+            return np.arctan2(chord[..., 2], chord[..., 0])
+        return np.arctan2(chord[..., 2], np.hypot(chord[..., 0], chord[..., 1]))
+
+    @property
+    def node_arc_length(self) -> np.ndarray:
+        """Arc length of each node from the bottom end, m, shape (n + 1,)."""
+        return self.model.node_s
+
+    @property
+    def element_arc_length(self) -> np.ndarray:
+        """Arc length of each element's mid-point from the bottom end, m, shape (n,)."""
+        return self.model.element_s
 
     @property
     def joint_tension(self) -> np.ndarray:
@@ -174,25 +271,14 @@ class LumpedResult:
         return harmonic_amplitude(self.time[keep], self.top_force[keep], omega)
 
     def summary(self) -> dict[str, Any]:
-        """The run's key numbers in SI (N, m, s)."""
+        """The keys of every transient's summary (:meth:`History.summary`), and the
+        largest snap tension, the top tension's half range and the steps taken."""
         top = self.top_tension
-        half_range = 0.5 * (self.top_force.max(axis=0) - self.top_force.min(axis=0))
         peaks = [event.peak_tension for event in self.snap_events]
         return {
-            "final_top_tension": float(top[-1]),
-            "max_top_tension": float(top.max()),
-            "min_top_tension": float(top.min()),
-            "max_tension": float(max(self.tension.max(), self.end_tension.max())),
-            "top_force_amplitude": float(0.5 * (top.max() - top.min())),
-            "top_force_amplitude_x": float(half_range[0]),
-            "top_force_amplitude_y": float(half_range[1]),
-            "top_force_amplitude_z": float(half_range[2]),
-            "snap_events": len(self.snap_events),
+            **super().summary(),
             "max_snap_tension": float(max(peaks)) if peaks else None,
-            "slack_events": sum(event.going_slack for event in self.slack_events),
-            "min_seabed_clearance": self.min_seabed_clearance,
-            "end_time": float(self.time[-1]),
-            "elements": self.elements,
+            "top_tension_amplitude": float(0.5 * (top.max() - top.min())),
             "steps": int(self.statistics.get("steps", 0)),
         }
 

@@ -46,6 +46,7 @@ def simulate(
     motion: Callable | None = None,
     frame: Callable | None = None,
     equilibrium=None,
+    initial_velocity=None,
     settings: LumpedSettings | None = None,
     **options,
 ) -> LumpedResult:
@@ -71,6 +72,9 @@ def simulate(
     equilibrium : StaticsResult, optional
         The continuous statics of ``case``, as the first guess of the discrete one (that of
         another case is an ``EquilibriumMismatchError``).
+    initial_velocity : array_like, shape (n + 1, 3), optional
+        A push: node velocities at ``t = 0`` in the supports' frame, m/s, bottom to top,
+        given to the line at its static equilibrium (the fixed nodes' are their own).
     settings : LumpedSettings, optional
         Or its fields as keywords (``elements=80, rtol=1e-5``).
 
@@ -106,7 +110,7 @@ def simulate(
     model = LumpedLine.from_line(line, settings)
     system = LineSystem(model, settings)
     drive = _Drive(line, motion, frame)
-    start = _start(case, model, system, drive, equilibrium)
+    start = _start(case, model, system, drive, equilibrium, initial_velocity)
     return _Run(case, model, system, drive, settings, float(duration)).run(*start)
 
 
@@ -149,8 +153,9 @@ class _Drive:
         return velocity, acceleration
 
 
-def _start(case, model, system, drive, equilibrium):
-    """The static equilibrium at ``t = 0``: state, tension scale, static iterations."""
+def _start(case, model, system, drive, equilibrium, initial_velocity=None):
+    """The static equilibrium at ``t = 0`` (with the push ``initial_velocity`` of its free
+    nodes): state, tension scale, static iterations."""
     line = model.line
     top = drive.top(0.0) if model.fixed[-1] else None
     equilibrium = check_equilibrium(case, equilibrium)
@@ -169,6 +174,14 @@ def _start(case, model, system, drive, equilibrium):
         system, position, tension, frame_velocity
     )
     velocity = np.zeros_like(position)
+    if initial_velocity is not None:
+        pushed = np.asarray(initial_velocity, float)
+        if pushed.shape != position.shape or not np.all(np.isfinite(pushed)):
+            raise InputError(
+                f"initial_velocity: expected finite node velocities of shape {position.shape} "
+                f"(m/s, bottom to top), got shape {pushed.shape}"
+            )
+        velocity[~model.fixed] = pushed[~model.fixed]
     acceleration = np.zeros_like(position)
     if top is not None:
         velocity[-1], acceleration[-1] = top[1], top[2]
