@@ -6,7 +6,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
 from .common import (
@@ -36,6 +35,8 @@ FIGURES = ("top_tension", "angles", "snapshots", "overview")
 def format_summary(result: History, source: str | Path) -> str:
     """The readable summary printed by ``cablebody transient`` (no newline at the end): the
     top tension, each joint's tension range, the events."""
+    import numpy as np
+
     summary = result.summary()
     lines = [
         f"{source}: {result.elements} elements, {summary['end_time']:g} s simulated by "
@@ -101,6 +102,7 @@ def write_animation(result: History, path: Path, frames: int = 60) -> Path:
     """An animated GIF of the line's shape (x and z in the supports' frame, the top end at
     the right), about ``frames`` output times spread over the run, written with
     matplotlib's :class:`~matplotlib.animation.PillowWriter`."""
+    import numpy as np
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     picks = np.unique(np.linspace(0, result.time.size - 1, frames).round().astype(int))
@@ -121,7 +123,7 @@ def write_animation(result: History, path: Path, frames: int = 60) -> Path:
     return path
 
 
-def _padded(values: np.ndarray) -> tuple[float, float]:
+def _padded(values) -> tuple[float, float]:
     low, high = float(values.min()), float(values.max())
     pad = 0.05 * max(high - low, 1.0)
     return low - pad, high + pad

@@ -207,6 +207,7 @@ SUMMARY_UNITS = MappingProxyType(
         "top_tension_amplitude": "N",
         "arc_length": "m",
         "peak_tension": "N",
+        "time": "s",
         "steps": "1",
         "final_top_angle": "rad",
         "max_top_tension": "N",
