@@ -137,6 +137,8 @@ def test_no_equilibrium_says_why(geometry, message):
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @example(span=179.0, height=3.515625, slack=2.009765625, current=1.263671875, seabed=False, ea=1e8)
+@example(span=5.0, height=104.0, slack=1.001, current=-1.0, seabed=False, ea=None)
+@example(span=5.0, height=27.0, slack=1.001, current=-1.0, seabed=False, ea=None)
 @given(
     span=st.floats(5.0, 400.0),
     height=st.floats(-100.0, 150.0),

@@ -19,7 +19,12 @@ from ..errors import InputError
 from ..linear import LinearCable
 from ..linear.equivalent import equivalent_response
 
-__all__ = ["CableOperators", "cable_operators"]
+__all__ = ["CableOperators", "cable_operators", "complex_json"]
+
+
+def complex_json(value) -> dict[str, float]:
+    """A complex number as JSON: ``{"real": ..., "imag": ...}``."""
+    return {"real": float(np.real(value)), "imag": float(np.imag(value))}
 
 
 @dataclass(frozen=True)

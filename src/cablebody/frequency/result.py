@@ -12,16 +12,12 @@ from ..case import Case
 from ..errors import InputError
 from ..statics.result import StaticsResult
 from .coupling import BuoyResponse
-from .operators import CableOperators
+from .operators import CableOperators, complex_json
 from .sea import SeaStateResponse
 
 __all__ = ["QUASI_STATIC_TOLERANCES", "FrequencyResult", "QuasiStaticBand"]
 
 OPERATOR_KEYS = ("dX_dxdot", "dX_dzdot", "dZ_dxdot", "dZ_dzdot")
-
-
-def _complex(value) -> dict[str, float]:
-    return {"real": float(np.real(value)), "imag": float(np.imag(value))}
 
 
 @dataclass(frozen=True)
@@ -181,15 +177,15 @@ class FrequencyResult:
         for i, omega in enumerate(self.omega):
             entry: dict[str, Any] = {"omega": float(omega)}
             for key, (row, column) in zip(OPERATOR_KEYS, np.ndindex(2, 2), strict=True):
-                entry[key] = _complex(operators[i, row, column])
-            entry["top_tension_per_x"] = _complex(self.cable.top_tension[i, 0])
-            entry["top_tension_per_z"] = _complex(self.cable.top_tension[i, 1])
+                entry[key] = complex_json(operators[i, row, column])
+            entry["top_tension_per_x"] = complex_json(self.cable.top_tension[i, 0])
+            entry["top_tension_per_z"] = complex_json(self.cable.top_tension[i, 1])
             if self.buoy is not None:
                 entry["rao"] = {
-                    name: _complex(self.buoy.rao[i, k])
+                    name: complex_json(self.buoy.rao[i, k])
                     for k, name in enumerate(("surge", "heave", "pitch"))
                 }
-                entry["top_tension_per_wave_amplitude"] = _complex(self.buoy.top_tension[i])
+                entry["top_tension_per_wave_amplitude"] = complex_json(self.buoy.top_tension[i])
             entries.append(entry)
         out: dict[str, Any] = {
             "units": {

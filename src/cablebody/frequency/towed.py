@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._frozen import freeze_arrays
+from .operators import complex_json
 
 if TYPE_CHECKING:
     from ..case import Case
@@ -42,10 +43,6 @@ if TYPE_CHECKING:
     from .sea import SeaStateResponse
 
 __all__ = ["TowedResponse", "towed_response", "towed_system"]
-
-
-def _complex(value) -> dict[str, float]:
-    return {"real": float(np.real(value)), "imag": float(np.imag(value))}
 
 
 #: Units of the transfer functions (per metre of the towing point's motion).
@@ -100,9 +97,9 @@ class TowedResponse:
             entry: dict[str, Any] = {"omega": float(omega)}
             for j, motion in enumerate(("x", "z")):
                 for k, name in enumerate(("surge", "heave", "pitch")):
-                    entry[f"body_{name}_per_{motion}"] = _complex(self.body_motion[i, k, j])
-                entry[f"top_tension_per_{motion}"] = _complex(self.top_tension[i, j])
-                entry[f"body_tension_per_{motion}"] = _complex(self.body_tension[i, j])
+                    entry[f"body_{name}_per_{motion}"] = complex_json(self.body_motion[i, k, j])
+                entry[f"top_tension_per_{motion}"] = complex_json(self.top_tension[i, j])
+                entry[f"body_tension_per_{motion}"] = complex_json(self.body_tension[i, j])
             entries.append(entry)
         out: dict[str, Any] = {"configuration": "towed", "units": UNITS, "frequencies": entries}
         if self.sea is not None:

@@ -35,6 +35,10 @@ _ACCEPT_FACTOR = 100
 #: far larger than any real mismatch (at most about 2, the line's length against the
 #: span), so the root finder steps back from it, and finite, so that it can.
 _NO_SHAPE_RESIDUAL = 10.0
+#: The largest size of the log of the anchor force over its scale a shot is taken at
+#: (e^60 ~ 1e26: no line holds that, and e^-60 of it is no force at all, a division by
+#: zero in the equations; a hybr step out there is a step into nowhere, not an answer).
+_LARGEST_LOG_FORCE = 60.0
 
 #: Continuation in the stream when the direct solve fails: the stream is brought in from
 #: this fraction of its strength to all of it, in this many steps, each solve starting
@@ -128,6 +132,9 @@ def solve_two_point(
     blocked: list[str] = []  # why the latest trial without a shape had none
 
     def _mismatch(q, eqs):
+        if not abs(q[0] - 1.0) < _LARGEST_LOG_FORCE:  # hybr stepped to an absurd force
+            blocked[:] = [f"the anchor force left e^+-{_LARGEST_LOG_FORCE:g} of its scale"]
+            return np.full(len(axes), _NO_SHAPE_RESIDUAL)
         try:
             shot = shoot(q, eqs, dense=False)
         except (SlackCableError, Ungrounded) as error:
