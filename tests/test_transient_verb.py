@@ -316,3 +316,14 @@ def test_a_composite_tow_ends_on_the_statics_at_the_final_speed():
     )
     final = cb.statics(case.replace({"tow.speed": "3 knot"}))
     assert result.top_tension[-1] == pytest.approx(final.top_tension, rel=1e-4)
+
+
+def test_the_lumped_engine_shows_a_progress_bar_on_request(capsys):
+    """``progress=True`` draws the tqdm bar over simulated time on stderr (full at the
+    end: "100%" and "t = 20/20 s"); ``progress=False`` writes nothing there."""
+    case = cb.load_case(EXAMPLES / "moored_buoy_heave.toml")
+    cb.transient(case, end_time="20 s", progress=True)
+    shown = capsys.readouterr().err
+    assert "100%" in shown and "t = 20/20 s" in shown
+    cb.transient(case, end_time="20 s", progress=False)
+    assert capsys.readouterr().err == ""

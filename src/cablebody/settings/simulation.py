@@ -53,8 +53,8 @@ class SimulationSettings(BaseModel):
         and place, or carry on and warn (the model can carry compression; a real cable
         cannot). The lumped engine lets elements go slack and reports the events.
     progress : bool or "auto"
-        A progress bar on the terminal (linked elements); ``"auto"`` shows it on an
-        interactive terminal for runs longer than a couple of seconds.
+        A progress bar over simulated time on stderr (both engines); ``"auto"`` shows it
+        on an interactive terminal for runs longer than a couple of seconds.
     max_step : s, optional
         Lumped masses: the longest time step (default a tenth of ``end_time``).
     axial_damping : N s

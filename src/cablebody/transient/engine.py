@@ -44,6 +44,7 @@ _SHARED_KEYS = (
     "seabed_stiffness",
     "seabed_damping",
     "rho_inf",
+    "progress",
 )
 
 

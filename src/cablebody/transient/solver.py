@@ -12,7 +12,6 @@ restarting at the speed profile's kinks, watches the tension for slack, and hand
 from __future__ import annotations
 
 import math
-import sys
 import time as clock
 import warnings
 from itertools import pairwise
@@ -29,6 +28,7 @@ from .equilibrium import discrete_equilibrium, statics_seed
 from .errors import SlackCableError, SlackWarning, TransientError
 from .integrators import integrator
 from .model import LinkedElementModel
+from .progress import Progress
 from .result import SlackEvent, TransientResult
 
 if TYPE_CHECKING:
@@ -47,50 +47,6 @@ def output_times(settings: SimulationSettings) -> np.ndarray:
     if end - times[-1] > 1e-9 * end:
         times = np.append(times, end)
     return times
-
-
-class _Progress:
-    """A tqdm bar over simulated time, fed from the right-hand side (cheap when idle)."""
-
-    def __init__(self, setting, end_time: float):
-        self.bar = None
-        if setting is False:
-            return
-        from tqdm.auto import tqdm
-
-        self.bar = tqdm(
-            total=end_time,
-            unit="s",
-            desc="transient",
-            delay=2.0,
-            disable=None if setting == "auto" else False,
-            file=sys.stderr,
-            bar_format="{desc}: {percentage:3.0f}%|{bar}| t = {n:.0f}/{total:.0f} s "
-            "[{elapsed}<{remaining}]",
-        )
-        self.shown = 0.0
-        self.step = end_time / 200
-
-    def wrap(self, fun):
-        if self.bar is None or self.bar.disable:
-            return fun
-
-        def fun_with_progress(t, y):
-            if t > self.shown + self.step:
-                self.bar.update(t - self.shown)
-                self.shown = t
-            return fun(t, y)
-
-        return fun_with_progress
-
-    def finish(self):
-        """Show the bar full (the right-hand side is not called at exactly the end time)."""
-        if self.bar is not None and not self.bar.disable:
-            self.bar.update(self.bar.total - self.bar.n)
-
-    def close(self):
-        if self.bar is not None:
-            self.bar.close()
 
 
 def _initial_state(
@@ -220,7 +176,7 @@ def _linked_transient(case, config, equilibrium, initial_state) -> TransientResu
             )
         events.append(event)
 
-    progress = _Progress(config.progress, end)
+    progress = Progress(config.progress, end)
     fun = progress.wrap(model.rhs)
     columns: list[np.ndarray] = []
     stats = {"nfev": 0, "njev": 0, "nlu": 0}

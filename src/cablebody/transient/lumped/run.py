@@ -22,6 +22,7 @@ from ...errors import CablebodyError, InputError, TransientError
 from ...line import line_of
 from ...statics import statics
 from ...verbs import UnknownOptionError, check_equilibrium
+from ..progress import Progress
 from .assembly import LineSystem
 from .equilibrium import first_guess, static_equilibrium
 from .events import EventLog
@@ -212,6 +213,28 @@ class _Run:
         record = Record.start(state, first)
         clearance = _lowest(first)
         outputs = _Outputs(settings.output_interval, duration)
+        progress = Progress(settings.progress, duration)
+        try:
+            state, record, clearance = self._loop(
+                state, step, max_step, log, record, clearance, outputs, progress
+            )
+            progress.finish()
+        finally:
+            progress.close()
+        log.finish()
+        return LumpedResult.build(
+            case=self.case,
+            model=model,
+            settings=settings,
+            record=record,
+            log=log,
+            min_seabed_clearance=clearance,
+            statistics={**self.statistics, "static_iterations": static_iterations},
+        )
+
+    def _loop(self, state, step, max_step, log, record, clearance, outputs, progress):
+        """The steps to the end time; the last state, the record, the lowest clearance."""
+        duration = self.duration
         while state.time < duration * (1 - 1e-12):
             trial = _towards(outputs.next(state.time) - state.time, step)
             attempt = self._step(state, trial)
@@ -232,16 +255,8 @@ class _Run:
                 natural = max(natural, step)
             step = min(natural, max_step)
             state = self.scheme.rescaled(new, trial, step)
-        log.finish()
-        return LumpedResult.build(
-            case=self.case,
-            model=model,
-            settings=settings,
-            record=record,
-            log=log,
-            min_seabed_clearance=clearance,
-            statistics={**self.statistics, "static_iterations": static_iterations},
-        )
+            progress.update(state.time)
+        return state, record, clearance
 
     def _shorter(self, step: float, time: float) -> float:
         """The step after a rejection, or the run stops."""

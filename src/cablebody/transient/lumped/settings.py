@@ -59,6 +59,9 @@ class LumpedSettings:
         Lateral (across the line) friction coefficient over the section's axial one.
     max_newton : int
         Newton iterations allowed per step before the step is retried shorter.
+    progress : bool or "auto"
+        A progress bar over simulated time on stderr (``"auto"``: on an interactive
+        terminal, for runs longer than two seconds; default none).
     """
 
     elements: int = 40
@@ -76,6 +79,7 @@ class LumpedSettings:
     friction_velocity: float = 1e-3
     lateral_friction_ratio: float = 1.0
     max_newton: int = 10
+    progress: bool | str = False
 
     def __post_init__(self):
         if int(self.elements) != self.elements or not 1 <= self.elements <= 100_000:
@@ -94,7 +98,9 @@ class LumpedSettings:
                 )
         for field in fields(self):
             value = getattr(self, field.name)
-            if field.name in ("elements", "max_newton", "rtol", "rho_inf") or value is None:
+            if field.name in ("elements", "max_newton", "rtol", "rho_inf", "progress"):
+                continue
+            if value is None:
                 continue
             if not (_finite(value) and value >= 0):
                 raise InputError(f"{field.name}: expected a finite number >= 0, got {value!r}")
@@ -103,6 +109,8 @@ class LumpedSettings:
             value = getattr(self, name)
             if value is not None and value <= 0:
                 raise InputError(f"{name}: expected a positive number, got {value!r}")
+        if self.progress not in (True, False, "auto"):
+            raise InputError(f"progress: expected true, false or 'auto', got {self.progress!r}")
         if int(self.max_newton) != self.max_newton or self.max_newton < 2:
             raise InputError(f"max_newton: expected an integer >= 2, got {self.max_newton!r}")
         if self.axial_damping_ratio is not None and self.axial_damping != 0.0:
