@@ -36,7 +36,9 @@ def format_summary(result: FrequencyResult | TowedResponse, source: str | Path) 
     """The readable summary printed by ``cablebody frequency`` (no newline at the end)."""
     import numpy as np
 
-    if not hasattr(result, "cable"):
+    from ..frequency.towed import TowedResponse
+
+    if isinstance(result, TowedResponse):
         return _towed_summary(result, source)
 
     omega = result.omega
@@ -123,9 +125,10 @@ def _sea_lines(sea: SeaStateResponse) -> list[str]:
 def write_plots(result: FrequencyResult, plot: PlotTarget) -> list[Path]:
     """The force operators, the normalised spring rates (Breslin Fig. 2) and, with a buoy,
     the RAOs, one file each (``<case>_<kind>.png``); returns the paths."""
+    from ..frequency.towed import TowedResponse
     from ..plotting.frequency import frequency_plot_kinds
 
-    if not hasattr(result, "cable"):  # a towed system: one figure
+    if isinstance(result, TowedResponse):  # a towed system: one figure
         figure = new_figure((7, 5))
         result.plot(ax=figure)
         path = plot.file("towed_response")

@@ -113,12 +113,13 @@ class SeaStateResponse:
 
 
 def _transfers(result: FrequencyResult | TowedResponse, rao: RAO | None) -> dict[str, np.ndarray]:
-    if getattr(result, "buoy", None) is not None:
+    buoy = None if isinstance(result, TowedResponse) else result.buoy
+    if buoy is not None:
         return {
-            "surge": result.buoy.rao[:, 0],
-            "heave": result.buoy.rao[:, 1],
-            "pitch": result.buoy.rao[:, 2],
-            "top_tension": result.buoy.top_tension,
+            "surge": buoy.rao[:, 0],
+            "heave": buoy.rao[:, 1],
+            "pitch": buoy.rao[:, 2],
+            "top_tension": buoy.top_tension,
         }
     if rao is None:
         raise NotApplicableError(
@@ -174,7 +175,7 @@ def sea_state_response(
         No buoy and no RAO; an RAO with sway; an RAO, or a buoy's tabulated excitation,
         whose table leaves more than 1 % of the sea's variance outside it.
     """
-    buoy_response = getattr(result, "buoy", None)
+    buoy_response = None if isinstance(result, TowedResponse) else result.buoy
     if buoy_response is None and rao is not None:
         _check_covers(spectrum, rao.frequency, "rao.frequency", "the RAO is zero")
     buoy = result.case.buoy
