@@ -172,3 +172,18 @@ def test_the_command_prints_json_and_refuses_a_non_numeric_field():
     assert bad.exit_code == 2
     (line,) = bad.stderr.strip().splitlines()
     assert "body.axes" in line and "not a number" in line and path in line
+
+
+def test_frequency_sensitivity_of_a_towed_system():
+    """of="frequency" on a towed case differentiates its transfer functions: the top
+    tension per unit surge against a central difference of cb.frequency with the tow
+    speed moved by +-1 % (Richardson's answer has the smaller error: 1e-4 between them)."""
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml").replace(
+        {"frequency": {"values": ["0.5 rad/s"]}}
+    )
+    result = sensitivity(case, "tow.speed", of="frequency")
+    speed = case.tow.initial_speed
+    h = 1e-2 * speed
+    up, down = (cb.frequency(case.replace({"tow.speed": speed + s * h})) for s in (1, -1))
+    difference = (up.top_tension - down.top_tension) / (2 * h)
+    np.testing.assert_allclose(result.derivative["top_tension"][0], difference, rtol=1e-4)

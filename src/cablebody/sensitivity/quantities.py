@@ -123,14 +123,22 @@ class StabilityQuantity(Quantity):
 
 class FrequencyQuantity(Quantity):
     """The force operators (impedance, N/m) at the case's frequencies and, with a buoy,
-    its RAOs and top tension per wave amplitude."""
+    its RAOs and top tension per wave amplitude; for a towed case the transfer functions
+    from the towing point's motion (body motion, top and body tension)."""
 
     name = "frequency"
 
     def at(self, case):
         from ..frequency import frequency
+        from ..frequency.towed import TowedResponse
 
         result = frequency(case, **self.options)
+        if isinstance(result, TowedResponse):
+            return {
+                "body_motion": result.body_motion,
+                "top_tension": result.top_tension,
+                "body_tension": result.body_tension,
+            }
         out = {"impedance": result.impedance, "top_tension": result.cable.top_tension}
         if result.buoy is not None:
             out["rao"] = result.buoy.rao
