@@ -348,16 +348,18 @@ def test_states_meet_both_end_conditions(curved_in_current, method):
     assert np.max(np.abs(top - d)) < 1e-12
 
 
-def test_grounded_line_is_refused():
-    """Part of the line on the seabed: the model does not apply. A NoAnswerError (known
-    only once the statics is solved, so a sweep records the point), not an InputError."""
+def test_grounded_line_is_linearised_from_its_touchdown():
+    """Part of the line on the seabed: the linear equations hold from the touchdown up,
+    the grounded part enters as the touchdown's boundary condition (tests/
+    test_linear_grounded.py checks it against the statics and MoorPy)."""
     case = suspended(anchor=(-280.0, -80.0), fairlead=(0.0, -2.0)).replace(
         {"cable.length": 300.0, "seabed": {"friction": 0.0}}
     )
-    with pytest.raises(LinearisationError, match="rests on the seabed") as raised:
-        LinearCable.from_statics(cb.statics(case))
-    assert isinstance(raised.value, cb.NoAnswerError)
-    assert not isinstance(raised.value, cb.InputError)
+    result = cb.statics(case)
+    cable = LinearCable.from_statics(result)
+    assert result.length_on_seabed > 0
+    assert cable.equilibrium.start == result.length_on_seabed
+    assert cable.segments(16).arc_length[0] > result.length_on_seabed
 
 
 # --------------------------------------------------------------------------- the family

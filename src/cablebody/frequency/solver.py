@@ -39,7 +39,8 @@ def frequency(
         An anchored line (``[ends]``: the fairlead is the top, held by the buoy) or a
         tethered body; the bottom end is held fixed. The line may be composite, with
         clump weights, floats and mid-line bodies (point masses with their drag and
-        lift) along it; its equilibrium must be planar and clear of the seabed.
+        lift) along it; its equilibrium must be planar. Part of it may rest on the seabed
+        (the moving touchdown, docs/theory/grounded.md).
     equilibrium : StaticsResult, optional
         The statics of ``case``, if already solved.
     omega : array_like, optional, rad/s

@@ -44,8 +44,10 @@ Usage
   and ``EA``; clump weights, floats and mid-line bodies as point masses with their drag
   and lift) is carried across each joint and attachment by its jump matrix
   (:mod:`.junctions`: displacement continuous, the force jumping by the attachment's
-  linearised load), in every transfer. The equilibrium must be planar and suspended
-  (``check_linearisable``; a line on the seabed raises ``LinearisationNotApplicable``).
+  linearised load), in every transfer. The equilibrium must be planar
+  (``check_linearisable``). A line resting on the seabed is modelled from its touchdown
+  up: the grounded part and the moving touchdown are the boundary condition there
+  (:mod:`.grounded`).
 """
 
 from .coefficients import (

@@ -42,7 +42,8 @@ from ..errors import NotApplicableError
 from ..line import Line, LineSection
 from ..statics.result import StaticsResult
 from .drag import DragDerivatives, drag_derivatives, equivalent_derivatives
-from .errors import LinearInputError, LinearisationError, LinearisationNotApplicable
+from .errors import LinearInputError, LinearisationError
+from .grounded import GroundedPart, grounded_part
 from .junctions import SAME_POINT, Junction, junctions_of
 
 #: Gauss-Legendre nodes and weights of the segments' means (those of
@@ -186,28 +187,37 @@ class Equilibrium:
     result: StaticsResult
     sections: tuple[CableConstants, ...]
     wall_tension: bool = False
+    grounded: GroundedPart | None = None
 
     @classmethod
     def from_statics(cls, result: StaticsResult, wall_tension: bool = False) -> Equilibrium:
-        """The equilibrium of ``result`` for the linear analysis.
+        """The equilibrium of ``result`` for the linear analysis; a line resting on the
+        seabed has its :attr:`grounded` part (:mod:`cablebody.linear.grounded`), and the
+        linear equations hold on its suspended part, from :attr:`start` up.
 
         Raises
         ------
         NotApplicableError
             For a line the linearised cable does not model, known from the case
-            (:func:`check_linearisable`).
+            (:func:`check_linearisable`), or a body resting on the seabed.
         LinearisationNotApplicable
-            If part of the line rests on the seabed.
+            If the line leaves the seabed at an attachment, not tangentially.
         """
         line = result.line
         check_linearisable(line)
-        if result.length_on_seabed > 0:
-            raise LinearisationNotApplicable(
-                f"{result.length_on_seabed:.6g} m of the line rests on the seabed: the "
-                "linear cable model covers fully suspended lines only"
-            )
         sections = tuple(CableConstants.of(section, line.density) for section in line.sections)
-        return cls(result, sections, bool(wall_tension))
+        equilibrium = cls(result, sections, bool(wall_tension))
+        if result.length_on_seabed > 0:
+            above = stations_at(equilibrium, [result.length_on_seabed])
+            part = grounded_part(result, above.curvature[0], above.tension_gradient[0])
+            equilibrium = replace(equilibrium, grounded=part)
+        return equilibrium
+
+    @property
+    def start(self) -> float:
+        """Arc length where the suspended line begins, m: the touchdown, or 0 (the bottom
+        end) for a line clear of the seabed."""
+        return 0.0 if self.grounded is None else self.grounded.touchdown
 
     @property
     def line(self) -> Line:
@@ -255,9 +265,11 @@ class Equilibrium:
 
     @cached_property
     def junctions(self) -> tuple[Junction, ...]:
-        """The section joints and attachments inside the line, bottom to top
-        (:mod:`cablebody.linear.junctions`)."""
-        return junctions_of(self)
+        """The section joints and attachments inside the suspended line, bottom to top
+        (:mod:`cablebody.linear.junctions`; those on the seabed belong to
+        :attr:`grounded`)."""
+        above = self.start + SAME_POINT * self.length
+        return tuple(j for j in junctions_of(self) if self.grounded is None or j.at > above)
 
     def string_tension(self, tension, z, section) -> np.ndarray:
         """The tension the linear equations use at height ``z`` in ``section`` (index,
@@ -403,17 +415,20 @@ def stations_at(equilibrium: Equilibrium, s, how: str = "jacobian", below=False)
     )
 
 
-def segment_edges(line: Line, n: int) -> np.ndarray:
-    """Edges of about ``n`` segments (m): ``n`` equal ones on a uniform line; on a line
-    with junctions each piece between them cut into equal segments, their number in
-    proportion to its length and at least one."""
+def segment_edges(line: Line, n: int, start: float = 0.0) -> np.ndarray:
+    """Edges of about ``n`` segments (m) from ``start`` (the touchdown of a grounded line)
+    to the top: ``n`` equal ones on a uniform line; on a line with junctions each piece
+    between them cut into equal segments, their number in proportion to its length and
+    at least one."""
     if int(n) != n or n < 1:
         raise LinearInputError(f"segments: n must be a positive integer, got {n!r}")
-    cuts = np.concatenate([[0.0], line.breaks, [line.length]])
+    inside = line.breaks[line.breaks > start + SAME_POINT * line.length]
+    cuts = np.concatenate([[start], inside, [line.length]])
     if len(cuts) == 2:
-        return np.linspace(0.0, line.length, int(n) + 1)
+        return np.linspace(start, line.length, int(n) + 1)
+    span = line.length - start
     pieces = [
-        np.linspace(a, b, max(1, round(n * (b - a) / line.length)) + 1)[:-1]
+        np.linspace(a, b, max(1, round(n * (b - a) / span)) + 1)[:-1]
         for a, b in itertools.pairwise(cuts)
     ]
     return np.append(np.concatenate(pieces), line.length)
@@ -430,7 +445,7 @@ def segment_stations(equilibrium: Equilibrium, n: int, how: str = "jacobian") ->
     derivatives are taken at the mean angle and the height of the segment's midpoint.
     """
     result = equilibrium.result
-    edges = segment_edges(equilibrium.line, n)
+    edges = segment_edges(equilibrium.line, n, equilibrium.start)
     lower, upper = edges[:-1], edges[1:]
     half = 0.5 * (upper - lower)
     nodes = (lower + half)[:, None] + half[:, None] * _GAUSS_NODES[None, :]

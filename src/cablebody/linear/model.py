@@ -25,7 +25,9 @@ class LinearCable:
     The line may be composite: piecewise-constant section properties, and attachments
     (clump weights, floats, mid-line bodies as point masses with their drag and lift);
     the state is carried across each junction by its jump matrix
-    (:mod:`cablebody.linear.junctions`). The equilibrium must be planar and suspended.
+    (:mod:`cablebody.linear.junctions`). The equilibrium must be planar; part of the line
+    may rest on the seabed (:mod:`cablebody.linear.grounded`: the equations hold from the
+    touchdown up).
 
     Attributes
     ----------
@@ -67,7 +69,8 @@ class LinearCable:
             For a non-planar equilibrium, or a mid-line body with rigid-body data
             (:func:`~cablebody.linear.coefficients.check_linearisable`).
         LinearisationNotApplicable
-            If part of the line rests on the seabed (not modelled).
+            If the line leaves the seabed at an attachment, not tangentially
+            (:func:`~cablebody.linear.grounded.grounded_part`).
         """
         if drag not in ("jacobian", "breslin"):
             raise LinearInputError(

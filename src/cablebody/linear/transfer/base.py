@@ -232,8 +232,33 @@ class Transfer(ABC):
             out[station] = jump(junction, lam, plane, upward=at == "top") * _scaling(scale)
         return out
 
-    @staticmethod
+    def _fixed_end(self, lam: np.ndarray, plane: str, at: str, scale: np.ndarray) -> np.ndarray:
+        """The scaled states the fixed end admits, shape (m, k_state, k), analytic in
+        ``lambda``: zero displacement and any force at a fixed end; at the touchdown of a
+        grounded line (the bottom's, :attr:`Equilibrium.start`) those of its grounded part
+        (:meth:`cablebody.linear.grounded.GroundedPart.basis`).
+
+        Raises
+        ------
+        LinearisationNotApplicable
+            For a grounded line whose bottom end would move (it rests on the seabed).
+        """
+        grounded = self.equilibrium.grounded
+        if grounded is None or at == "bottom":
+            if grounded is not None:
+                raise LinearisationNotApplicable(
+                    "the bottom end rests on the seabed: it cannot be the end that moves"
+                )
+            k_state = STATE_SIZE[plane]
+            k = k_state // 2
+            basis = np.zeros((lam.size, k_state, k), complex)
+            for j in range(k):
+                basis[:, k + j, j] = 1.0  # zero displacement, unit force components
+            return basis
+        return grounded.basis(lam, plane, self._tension_scale()) / scale[None, :, None]
+
     def _carry(
+        self,
         lam: np.ndarray,
         plane: str,
         at: str,
@@ -241,8 +266,10 @@ class Transfer(ABC):
         advance: Advance,
         every: int = 1,
         jumps: Jumps | None = None,
+        scale: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Walk the fixed end's basis across ``intervals`` intervals towards ``at``.
+        """Walk the fixed end's basis (:meth:`_fixed_end`, for the state's ``scale``)
+        across ``intervals`` intervals towards ``at``.
 
         Interval ``i`` lies between stations ``i`` and ``i + 1`` (from the bottom);
         ``advance(i, basis)`` carries the orthonormal basis across it. ``jumps`` (station
@@ -259,9 +286,8 @@ class Transfer(ABC):
         """
         m, k_state = lam.size, STATE_SIZE[plane]
         k = k_state // 2
-        basis = np.zeros((m, k_state, k), complex)
-        for j in range(k):
-            basis[:, k + j, j] = 1.0  # zero displacement, unit force components
+        scale = np.ones(k_state) if scale is None else scale
+        basis = self._fixed_end(lam, plane, at, scale)
         p = intervals // every + 1
         bases = np.empty((p, m, k_state, k), complex)
         triangles = np.empty((p, m, k, k), complex)

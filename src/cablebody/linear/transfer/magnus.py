@@ -182,10 +182,9 @@ class MagnusTransfer(Transfer):
     def _coarse_edges(self) -> np.ndarray:
         """The coarsest grid: equal steps, the kinks and the junctions (which are kept;
         other edges within a sliver of them are dropped)."""
-        length = self.equilibrium.length
-        edges = np.union1d(
-            np.linspace(0.0, length, self.points + 1), coefficient_kinks(self.equilibrium)
-        )
+        length, start = self.equilibrium.length, self.equilibrium.start
+        kinks = coefficient_kinks(self.equilibrium)
+        edges = np.union1d(np.linspace(start, length, self.points + 1), kinks[kinks > start])
         breaks = np.array([junction.at for junction in self.equilibrium.junctions])
         if breaks.size:
             near = np.min(np.abs(edges[:, None] - breaks[None, :]), axis=1) <= SLIVER * length
@@ -214,4 +213,4 @@ class MagnusTransfer(Transfer):
             return advance(transfers[:, step], pieces[step], basis)
 
         jumps = self._jumps(lam, plane, at, scale, edges)
-        return self._carry(lam, plane, at, len(h), across, coarse_every, jumps)
+        return self._carry(lam, plane, at, len(h), across, coarse_every, jumps, scale)

@@ -64,7 +64,7 @@ class SolveIvpTransfer(Transfer):
             a = a0[0] + lam_ * a1[0] + lam_**2 * a2[0]
             return (a @ y.reshape(m, k_state, k)).ravel()
 
-        edges = np.linspace(0.0, equilibrium.length, max(int(self.points), 2))
+        edges = np.linspace(equilibrium.start, equilibrium.length, max(int(self.points), 2))
         if equilibrium.junctions:
             edges = np.union1d(edges, [junction.at for junction in equilibrium.junctions])
 
@@ -86,5 +86,7 @@ class SolveIvpTransfer(Transfer):
             return np.linalg.qr(solution.y[:, -1].reshape(m, k_state, k))
 
         jumps = self._jumps(lam, plane, at, scale, edges)
-        bases, triangles = self._carry(lam, plane, at, len(edges) - 1, across, jumps=jumps)
+        bases, triangles = self._carry(
+            lam, plane, at, len(edges) - 1, across, jumps=jumps, scale=scale
+        )
         return bases, triangles, edges

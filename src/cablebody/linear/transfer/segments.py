@@ -67,5 +67,7 @@ class SegmentTransfer(Transfer):
 
         edges = np.append(stations.arc_length - 0.5 * stations.length, self.equilibrium.length)
         jumps = self._jumps(lam, plane, at, scale, edges)
-        bases, triangles = self._carry(lam, plane, at, len(stations), across, jumps=jumps)
+        bases, triangles = self._carry(
+            lam, plane, at, len(stations), across, jumps=jumps, scale=scale
+        )
         return bases, triangles, edges
