@@ -56,6 +56,7 @@ _LAZY: dict[str, str] = {
     "StabilityMap": "cablebody.stability.locus",
     "SweepResult": "cablebody.sweep.result",
     "SystemStaticsResult": "cablebody.system",
+    "SystemImpedance": "cablebody.system",
     "StabilityResult": "cablebody.stability.result",
     "StaticsResult": "cablebody.statics.result",
     "TransientResult": "cablebody.transient.result",
@@ -107,6 +108,7 @@ __all__ = [
     "StaticsResult",
     "SweepResult",
     "System",
+    "SystemImpedance",
     "SystemStaticsResult",
     "TransientError",
     "TransientResult",
@@ -176,7 +178,7 @@ if TYPE_CHECKING:  # what static checkers and IDEs see: the same names, eagerly
     from .stability.result import StabilityResult
     from .statics.result import StaticsResult
     from .sweep.result import SweepResult
-    from .system import System, SystemStaticsResult, load_system
+    from .system import System, SystemImpedance, SystemStaticsResult, load_system
     from .transient.result import TransientResult
     from .units import UnitError
     from .verbs import EquilibriumMismatchError, UnknownOptionError

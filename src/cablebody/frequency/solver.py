@@ -4,6 +4,7 @@ with a ``[buoy]``, the moored buoy's response to waves."""
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,6 +16,9 @@ from ..settings.frequency import FrequencySettings
 from ..statics import statics
 from ..statics.result import StaticsResult
 from ..verbs import apply_overrides, check_equilibrium
+
+if TYPE_CHECKING:
+    from ..system.model import System
 from .coupling import buoy_response, natural_frequencies
 from .operators import CableOperators, cable_operators
 from .result import FrequencyResult
@@ -25,13 +29,15 @@ __all__ = ["drag_linearisation", "frequency"]
 
 
 def frequency(
-    case: Case,
+    case: Case | System,
     *,
     equilibrium: StaticsResult | None = None,
     omega=None,
     **overrides,
 ) -> FrequencyResult:
-    """Force operators of the case's cable and, with a ``[buoy]``, the buoy's response.
+    """Force operators of the case's cable and, with a ``[buoy]``, the buoy's response; of a
+    system (:class:`cablebody.System`), the mooring's 6x6 impedance at each body
+    (:func:`cablebody.system.mooring_impedance`, with ``omega=`` given).
 
     Parameters
     ----------
@@ -64,6 +70,10 @@ def frequency(
     StaticsError, LinearisationError
         When the equilibrium or the linearised cable has no answer.
     """
+    from ..system.model import System  # lazily: the system package is built on this one
+
+    if isinstance(case, System):
+        return _system(case, equilibrium, omega, overrides)
     if omega is not None:
         overrides = {
             **overrides,
@@ -99,6 +109,28 @@ def frequency(
     on_sea = result if np.array_equal(sea_omega, omega) else _respond(case, sea_omega, equilibrium)
     sea = sea_state_response(on_sea, case.waves, case.rao)
     return dataclasses.replace(result, sea=sea)
+
+
+def _system(system, equilibrium, omega, overrides):
+    """A system's mooring impedance at its bodies (:func:`cablebody.system.mooring_impedance`):
+    ``omega`` is needed; the overrides are its ``drag``, ``amplitude``, ``method``,
+    ``segments`` and ``rtol``."""
+    from ..system.impedance import mooring_impedance
+    from ..system.result import SystemStaticsResult
+
+    if omega is None:
+        raise CaseError("frequency: a system needs its frequencies: omega=[...] (rad/s)")
+    known = {"drag", "amplitude", "method", "segments", "rtol"}
+    unknown = sorted(set(overrides) - known)
+    if unknown:
+        raise CaseError(
+            f"frequency: {unknown[0]!r} is not a setting of a system's impedance "
+            f"(expected one of {', '.join(sorted(known))})"
+        )
+    if equilibrium is not None and not isinstance(equilibrium, SystemStaticsResult):
+        raise CaseError("frequency: equilibrium= must be the system's cb.statics result")
+    equilibrium = equilibrium if equilibrium is not None else statics(system)
+    return mooring_impedance(equilibrium, omega, **overrides)
 
 
 def _towed(case: Case, omega: np.ndarray, equilibrium: StaticsResult | None) -> TowedResponse:

@@ -4,7 +4,9 @@ A mooring or towing system (issue 13) is read from a TOML file with ``[[bodies]]
 ``[[points]]`` and ``[[lines]]`` (:func:`load_system`, docs/systems.md); its statics
 (:func:`statics`) finds the equilibrium of every free body and point with each line solved
 as a two-point line between its ends, and the 6x6 mooring stiffness of each body from the
-lines' analytic end stiffness (docs/theory/system.md).
+lines' analytic end stiffness (docs/theory/system.md); its frequency-dependent 6x6
+mooring impedance at each body (:func:`mooring_impedance`, ``cb.frequency(system,
+omega=...)``) from the lines linearised about it.
 
 >>> import cablebody.system as cs
 >>> system = cs.load_system("examples/system_oc3_hywind.toml")  # doctest: +SKIP
@@ -25,6 +27,7 @@ from .model import (
     load_system,
     system_from_dict,
 )
+from .impedance import SystemImpedance, line_dynamic_stiffness, mooring_impedance
 from .moordyn import MoorDynExtras, read_moordyn, to_moordyn, write_moordyn
 from .newton import SystemEquilibriumError, SystemSeabedWarning, offset_curve, statics
 from .plot import plot_offset_curve, plot_plan
@@ -36,13 +39,16 @@ __all__ = [
     "System",
     "SystemBody",
     "SystemEquilibriumError",
+    "SystemImpedance",
     "SystemLine",
     "SystemPoint",
     "SystemSeabed",
     "SystemSeabedWarning",
     "SystemStaticsResult",
     "SystemStaticsSettings",
+    "line_dynamic_stiffness",
     "load_system",
+    "mooring_impedance",
     "offset_curve",
     "plot_offset_curve",
     "plot_plan",
