@@ -9,11 +9,17 @@ Cases: DeLaurier's kite (examples/delaurier_kite.toml, one segment), the same ki
 100 ft of line (6 segments, a bowed cable with cable modes in the region), and the towed
 body on 200 m of cable (16 segments, 68 roots in its region).
 
+The towed body's 68 roots are compared with those of the root finder before the sampling
+changes of issue 12 item 8 (``benchmarks/reference/towed_body_stability_roots.json``,
+computed at 1.25 s and 12128 evaluations of F): each must be found again to 1e-9
+relative, with the same multiplicity, else the run says MOVED.
+
 Run: ``.venv/bin/python benchmarks/bench_stability.py [--quick]`` (``--quick`` skips the map).
 """
 
 from __future__ import annotations
 
+import json
 import statistics
 import sys
 import time
@@ -25,6 +31,7 @@ import cablebody as cb
 from cablebody.stability import critical_length, stability, stability_map
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
+REFERENCE = Path(__file__).parent / "reference" / "towed_body_stability_roots.json"
 
 
 def best_of(function, repeat: int) -> tuple[float, float, object]:
@@ -36,6 +43,26 @@ def best_of(function, repeat: int) -> tuple[float, float, object]:
     return min(times), statistics.median(times), out
 
 
+def compare_with_reference(result) -> str:
+    """The largest relative distance of the reference roots to those found, and whether
+    every one is found again (1e-9 relative, same multiplicity, same count)."""
+    reference = json.loads(REFERENCE.read_text())
+    worst, ok = 0.0, True
+    for family in ("longitudinal", "lateral"):
+        found = getattr(result, family)
+        values = np.array([root.growth_rate for root in found])
+        orders = np.array([root.multiplicity for root in found])
+        expected = [complex(*z) for z in reference["roots"][family]]
+        if len(values) != len(expected):
+            return f"MOVED: {len(values)} {family} roots, reference {len(expected)}"
+        for z, m in zip(expected, reference["multiplicities"][family], strict=True):
+            nearest = int(np.argmin(np.abs(values - z)))
+            distance = abs(values[nearest] - z) / abs(z)
+            worst = max(worst, distance)
+            ok &= distance <= 1e-9 and orders[nearest] == m
+    return f"{'same' if ok else 'MOVED'}: largest relative change {worst:.1e} (limit 1e-9)"
+
+
 def main(quick: bool = False) -> None:
     kite = cb.load_case(EXAMPLES / "delaurier_kite.toml")
     cases = {
@@ -43,7 +70,7 @@ def main(quick: bool = False) -> None:
         "kite, 100 ft (6 segments)": (kite.replace({"cable.length": "100 ft"}), 5),
         "towed body, 200 m (16 segments)": (
             cb.load_case(EXAMPLES / "towed_body_stability.toml"),
-            2,
+            5,
         ),
     }
     print("All roots of both families in the default region (target < 0.2 s):")
@@ -55,6 +82,8 @@ def main(quick: bool = False) -> None:
         complete = result.longitudinal.complete and result.lateral.complete
         flag = "" if complete else "  INCOMPLETE"
         print(f"  {name:34} {best:9.3f} {median:11.3f} {roots:6d} {evals:8d}{flag}")
+        if name.startswith("towed body"):
+            print(f"  {'':34} roots against the reference: {compare_with_reference(result)}")
 
     print("\nCritical length of the kite, lateral (target < 1 s):")
     best, median, point = best_of(lambda: critical_length(kite, family="lateral"), 5)

@@ -173,3 +173,46 @@ def test_eigen_seeded_finds_every_root(seeds, fallback):
 def test_region_rejects_empty_or_infinite_rectangles(real, imag):
     with pytest.raises(ValueError, match="region"):
         Region(real, imag)
+
+
+# A tall region like the towed body's (examples/towed_body_stability.toml): roots along
+# the real axis and the imaginary axis, and F growing like exp(tau lambda) (tau = 6.5 s,
+# a wave's time along a long cable), which turns the argument 27 times along each long
+# side. The initial samples of a side are 1.7 apart there, 11 rad of turn: aliased.
+TALL = Region((-6.5, 6.5), (-0.3, 26.0))
+TALL_ROOTS = [-0.03, -0.5, -1.2 + 0.8j, -2.5, -4.7, -5.8] + [
+    -0.4 + 1j * (1.3 + 1.45 * k) for k in range(17)
+]
+
+
+@pytest.mark.parametrize("tau", [0.0, 6.5, -6.5, 6.5j])
+def test_a_fast_turning_trend_neither_hides_nor_adds_roots(tau):
+    """Every root, to 1e-10 of the region's size, whatever the exponential trend (which
+    has no roots of its own, so must neither add nor hide one): the finder takes a
+    fitted trend out of the contour before sampling it, and Newton polishes on F."""
+    roots = TALL_ROOTS + [r.conjugate() for r in TALL_ROOTS if r.imag > 0]
+    found = ArgumentPrinciple().find(log_function(roots, lambda z: tau * z), TALL)
+    expected = _expected(roots, TALL)
+    assert found.complete, found.messages
+    values = np.array([r.value for r in found.roots])
+    assert len(values) == len(expected)
+    for r in expected:
+        assert np.min(np.abs(values - r)) < 1e-10 * TALL.size
+
+
+def test_sampling_meets_the_rule_near_its_least_cost():
+    """Every final interval turns by at most ``max_step``, and the sampling stays near
+    the least that the rule allows: on ``log F = 40 i z`` over a unit side (40 rad of
+    turn, pi/5 per interval at most: 64 intervals, 128 once every one is checked by
+    halving) within a factor 2.5 of it."""
+    from cablebody.stability.roots.contour import ContourSampler
+
+    sampler = ContourSampler()
+
+    def f(z):
+        return 40j * np.asarray(z, complex)
+
+    points, values = sampler.side(f, 0.0, 1.0, 16, 1.0)
+    turns = np.abs(np.diff(values.imag))
+    assert np.all(turns <= sampler.max_step)
+    assert 128 <= len(points) - 1 <= 2.5 * 128

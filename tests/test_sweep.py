@@ -135,6 +135,56 @@ def test_frequency_output_at_a_named_frequency():
     assert dataset["dZ_dzdot_abs"].values[0] == abs(single[1, 1])
 
 
+def test_towed_frequency_outputs_are_the_towed_response():
+    """A frequency sweep of a towed case reads the towing point's transfer functions
+    (``TowedResponse``), each point bit for bit the single ``cb.frequency`` at the changed
+    case; by default it offers only those."""
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml")
+    names = ["top_tension_per_z_abs", "body_heave_per_x_real", "body_pitch_per_z_imag"]
+    dataset = sweep(
+        case,
+        {"tow.speed": [2.0, 2.5]},
+        "frequency",
+        names,
+        options={"frequency": "0.5 rad/s"},
+        executor="serial",
+        progress=False,
+    )
+    for i, speed in enumerate((2.0, 2.5)):
+        single = cb.frequency(case.replace({"tow.speed": speed}), omega=[0.5])
+        assert dataset["top_tension_per_z_abs"].values[i] == abs(single.top_tension[0, 1])
+        assert dataset["body_heave_per_x_real"].values[i] == single.body_motion[0, 1, 0].real
+        assert dataset["body_pitch_per_z_imag"].values[i] == single.body_motion[0, 2, 1].imag
+    assert dataset["top_tension_per_z_abs"].attrs["units"] == "N/m"
+    default = ANALYSES["frequency"].check_outputs(None, case)
+    assert "top_tension_per_x_real" in default and "dX_dxdot_real" not in default
+
+
+@pytest.mark.parametrize(
+    ("example", "output"),
+    [
+        ("towed_body_stability.toml", "dX_dxdot_real"),
+        ("towed_body_stability.toml", "quasi_static_band_5"),
+        ("chain_mooring_current.toml", "top_tension_per_z_abs"),
+    ],
+)
+def test_frequency_outputs_of_the_other_kind_of_case_are_refused(example, output):
+    """An anchored line's operators asked of a towed case (which has none: it raised
+    AttributeError at every point) and a towed output asked of a mooring: one line,
+    before any point is computed."""
+    case = cb.load_case(EXAMPLES / example)
+    with pytest.raises(cb.NotApplicableError, match=rf"outputs: '{output}' is an output of"):
+        sweep(
+            case,
+            {"cable.length": [case.cable.length]},
+            "frequency",
+            [output],
+            options={"frequency": "0.5 rad/s"},
+            executor="serial",
+            progress=False,
+        )
+
+
 def test_transient_outputs_are_the_single_simulation():
     case = cb.load_case(EXAMPLES / "hopland_HA_accelerating_linear.toml").replace(
         {"simulation.elements": 5, "simulation.end_time": "200 s"}

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..case import CaseError
-from ..errors import NoAnswerError, NumericalError
+from ..errors import NoAnswerError, NotApplicableError, NumericalError
 from ..settings.frequency import angular_frequency  # the one parser of a frequency
 
 __all__ = ["ANALYSES", "Analysis", "Output", "analysis_named", "angular_frequency"]
@@ -56,16 +56,35 @@ class Analysis:
     run: Callable[[Any, Mapping[str, Any]], Any]
     outputs: Mapping[str, Output]
     failures: tuple[type[BaseException], ...] = field(default=(NoAnswerError, NumericalError))
+    applies: Callable[[Any, str], str | None] | None = None
 
-    def check_outputs(self, names) -> tuple[str, ...]:
-        """The names, checked against :attr:`outputs` (CaseError on an unknown one)."""
-        names = tuple(names) if names else tuple(self.outputs)
+    def check_outputs(self, names, case=None) -> tuple[str, ...]:
+        """The names, checked against :attr:`outputs` and, given the base ``case``,
+        against what that case can give (default: every output that applies to it).
+
+        Raises
+        ------
+        CaseError
+            For an unknown name.
+        NotApplicableError
+            For an output this kind of case does not have (e.g. a moored line's force
+            operators asked of a towed case).
+        """
+        if not names:
+            names = tuple(self.outputs)
+            if case is not None and self.applies is not None:
+                names = tuple(n for n in names if self.applies(case, n) is None)
+            return names
+        names = tuple(names)
         for name in names:
             if name not in self.outputs:
                 raise CaseError(
                     f"outputs: {name!r} is not an output of the {self.name} analysis "
                     f"(one of {', '.join(self.outputs)})"
                 )
+            why = None if case is None or self.applies is None else self.applies(case, name)
+            if why is not None:
+                raise NotApplicableError(f"outputs: {name!r} {why}")
         return names
 
 
@@ -184,15 +203,22 @@ def _run_frequency(case, options):
 _COMPONENTS = {"dX_dxdot": (0, 0), "dX_dzdot": (0, 1), "dZ_dxdot": (1, 0), "dZ_dzdot": (1, 1)}
 
 
+def _at_one_frequency(result) -> None:
+    if result.omega.size != 1:
+        raise CaseError(
+            'frequency: the operators are read at one frequency: give options={"frequency":'
+            ' "0.84 rad/s"}'
+        )
+
+
+def _part(value: complex, part: str) -> float:
+    return {"real": value.real, "imag": value.imag, "abs": abs(value)}[part]
+
+
 def _operator(row: int, column: int, part: str):
     def read(result, options) -> float:
-        if result.omega.size != 1:
-            raise CaseError(
-                'frequency: the operators are read at one frequency: give options={"frequency":'
-                ' "0.84 rad/s"}'
-            )
-        value = complex(result.velocity_operators[0, row, column])
-        return {"real": value.real, "imag": value.imag, "abs": abs(value)}[part]
+        _at_one_frequency(result)
+        return _part(complex(result.velocity_operators[0, row, column]), part)
 
     return read
 
@@ -228,6 +254,63 @@ for _tolerance in (0.05, 0.01):
     )
 
 
+#: A towed case's transfer functions (:class:`cablebody.frequency.towed.TowedResponse`)
+#: per metre of the towing point's surge (``x``) or heave (``z``): name -> (attribute,
+#: index of the quantity or None, units, description).
+_TOWED_QUANTITIES = {
+    "body_surge": ("body_motion", 0, "m/m", "the body's surge"),
+    "body_heave": ("body_motion", 1, "m/m", "the body's heave"),
+    "body_pitch": ("body_motion", 2, "rad/m", "the body's pitch"),
+    "top_tension": ("top_tension", None, "N/m", "the tension at the towing point"),
+    "body_tension": ("body_tension", None, "N/m", "the tension at the body"),
+}
+_MOTIONS = {"x": (0, "surge"), "z": (1, "heave")}
+
+
+def _towed_transfer(attribute: str, index: int | None, column: int, part: str):
+    def read(result, options) -> float:
+        _at_one_frequency(result)
+        values = getattr(result, attribute)[0]
+        value = values[index, column] if index is not None else values[column]
+        return _part(complex(value), part)
+
+    return read
+
+
+_TOWED_OUTPUTS = {
+    f"{name}_per_{motion}_{part}": Output(
+        _towed_transfer(attribute, index, column, part),
+        units,
+        f"{part} of {description} per metre of the towing point's {label} at the "
+        "sweep's frequency (towed cases)",
+    )
+    for name, (attribute, index, units, description) in _TOWED_QUANTITIES.items()
+    for motion, (column, label) in _MOTIONS.items()
+    for part in ("real", "imag", "abs")
+}
+
+
+def _frequency_applies(case, name: str) -> str | None:
+    """Why output ``name`` does not apply to ``case`` (None if it does): a towed case
+    gives the transfer functions from the towing point's motion, an anchored line or a
+    tethered body its force operators and quasi-static band."""
+    from ..case import Configuration
+
+    towed = case.configuration is Configuration.TOWED
+    if towed and name not in _TOWED_OUTPUTS:
+        return (
+            "is an output of an anchored line or tethered body; a towed case gives the "
+            "transfer functions from the towing point's motion, e.g. "
+            "'top_tension_per_z_abs', 'body_heave_per_z_abs'"
+        )
+    if not towed and name in _TOWED_OUTPUTS:
+        return "is an output of a towed case (the transfer from the towing point's motion)"
+    return None
+
+
+_FREQUENCY.update(_TOWED_OUTPUTS)
+
+
 # --- transient ---------------------------------------------------------------------------
 
 
@@ -260,7 +343,9 @@ def _table() -> dict[str, Analysis]:
     return {
         "statics": Analysis("statics", _run_statics, _STATICS, failures),
         "stability": Analysis("stability", _run_stability, _STABILITY, failures),
-        "frequency": Analysis("frequency", _run_frequency, _FREQUENCY, failures),
+        "frequency": Analysis(
+            "frequency", _run_frequency, _FREQUENCY, failures, _frequency_applies
+        ),
         "transient": Analysis("transient", _run_transient, _TRANSIENT, failures),
     }
 

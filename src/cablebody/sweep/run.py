@@ -32,9 +32,12 @@ def prepare(
     CaseError
         One line: an unknown path, a value of the wrong dimension, an unknown analysis or
         output.
+    NotApplicableError
+        An output the case cannot give (a towed case's frequency response has transfer
+        functions from the towing point, not an anchored line's force operators).
     """
     chosen = analysis_named(analysis)
-    names = chosen.check_outputs(outputs)
+    names = chosen.check_outputs(outputs, case)
     if isinstance(parameters, Mapping):
         grid = SweepGrid.full(case, parameters)
     else:

@@ -22,6 +22,8 @@ r"""All roots in a rectangle by the argument principle, with subdivision (the de
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ...errors import NumericalError
@@ -51,6 +53,51 @@ _CONTOUR_GROWTHS = (0.0, 0.011, 0.029, 0.061)
 #: middle of the region is often a line where roots lie (the imaginary axis, for the
 #: default region symmetric about it, carries the neutral roots and ``lambda = 0``).
 _CUT_FRACTIONS = (0.5, 0.4617, 0.5383, 0.4231, 0.5769, 0.3846)
+
+
+@dataclass(frozen=True)
+class _Trend:
+    """``alpha (z - z0)``: the part of ``log F`` linear in ``z`` over a region.
+
+    ``F / exp(alpha (z - z0))`` has the roots of ``F`` (the exponential has none), the
+    same winding around any contour and the same contour moments (the moments of a
+    constant ``alpha`` vanish). Over a long cable ``F`` grows like ``exp(tau lambda)``,
+    ``tau`` of the order of the time waves take along the cable; that turns the argument
+    by ``tau`` per unit of ``Im lambda`` on the sides, many turns that the sampling would
+    otherwise have to follow.
+
+    Fitted to ``log |F|`` (which sampling does not alias): ``Re(alpha (z - z0)) = a x - b y``
+    with ``alpha = a + i b``, by least squares; ``alpha = 0`` without enough finite values.
+    Only the cost of the sampling depends on the fit.
+    """
+
+    alpha: complex
+    centre: complex
+
+    @classmethod
+    def fit(cls, points: np.ndarray, values: np.ndarray, centre: complex) -> _Trend:
+        finite = np.isfinite(values)
+        z = points[finite] - centre
+        if z.size < 4:
+            return cls(0.0, centre)
+        design = np.stack([np.ones(z.size), z.real, -z.imag], axis=1)
+        (_, a, b), *_ = np.linalg.lstsq(design, values[finite].real, rcond=None)
+        alpha = complex(a, b)
+        return cls(alpha if np.isfinite(alpha) else 0.0, centre)
+
+    def __call__(self, z) -> np.ndarray:
+        return self.alpha * (np.asarray(z, complex) - self.centre)
+
+    def removed(self, function: LogFunction) -> LogFunction:
+        """``log F - alpha (z - z0)``."""
+        if self.alpha == 0:
+            return function
+
+        def sampled(z):
+            z = np.asarray(z, complex)
+            return function(z) - self(z)
+
+        return sampled
 
 
 class ArgumentPrinciple(RootFinder):
@@ -126,10 +173,18 @@ class ArgumentPrinciple(RootFinder):
         messages: list[str] = []
         outer = None
         scale = region.size
+        # The contour is sampled on F / exp(alpha (z - z0)), which has the same roots and
+        # the same moments: the trend of F over the region taken out, it turns and
+        # stretches less between samples (Newton and the residuals use F itself).
+        first = self.sampler.initial_points(region)
+        values = np.split(function(np.concatenate(first)), np.cumsum([len(p) for p in first])[:-1])
+        trend = _Trend.fit(np.concatenate(first), np.concatenate(values), region.centre)
+        sampled = trend.removed(function)
+        values = [v - trend(p) for p, v in zip(first, values, strict=True)]
         for attempt, grow in enumerate(_CONTOUR_GROWTHS):
             box = region.expanded(grow) if grow else region
             try:
-                outer = (box, self.sampler.sides(function, box, scale))
+                outer = (box, self.sampler.sides(sampled, box, scale, values if not grow else None))
                 break
             except Unresolved:
                 if attempt == len(_CONTOUR_GROWTHS) - 1:
@@ -147,7 +202,7 @@ class ArgumentPrinciple(RootFinder):
                 continue
             points, values = closed(sides)
             if count <= self.max_cluster:
-                located = self._locate(function, box, points, values, count, scale)
+                located = self._locate(function, sampled, box, points, values, count, scale)
                 if located is not None:
                     roots.extend(located)
                     continue
@@ -158,7 +213,7 @@ class ArgumentPrinciple(RootFinder):
                     "separated (reported as one root of that multiplicity)"
                 )
                 continue
-            pending.extend(self._split(function, box, sides, count, scale))
+            pending.extend(self._split(sampled, box, sides, count, scale))
         found = sum(r.multiplicity for r in roots)
         complete = found == total
         if not complete:
@@ -173,6 +228,9 @@ class ArgumentPrinciple(RootFinder):
         perimeter = 2 * (box.width + box.height)
         sampler = self.sampler
         corners = box.corners()
+        # log F at the corners: the first sample of each side (from its start corner)
+        at_corner = [side[1][0] for side in sides]
+        piece = sampler.piece
         for fraction in _CUT_FRACTIONS:
             halves = box.split(fraction)
             try:
@@ -181,35 +239,39 @@ class ArgumentPrinciple(RootFinder):
                     n = sampler.points * box.height / perimeter
                     cut = sampler.side(function, complex(c, y0), complex(c, y1), n, scale)
                     lower, upper = cut[0][0], cut[0][-1]
-                    first = [
-                        sampler.piece(function, bottom, corners[0], lower, scale),
-                        cut,
-                        sampler.piece(function, top, upper, corners[3], scale),
-                        left,
-                    ]
-                    second = [
-                        sampler.piece(function, bottom, lower, corners[1], scale),
-                        right,
-                        sampler.piece(function, top, corners[2], upper, scale),
-                        reversed_side(cut),
-                    ]
+                    v_lower, v_upper = cut[1][0], cut[1][-1]
+                    parts = sampler.refine_all(
+                        function,
+                        [
+                            piece(bottom, corners[0], lower, (at_corner[0], v_lower)),
+                            piece(top, upper, corners[3], (v_upper, at_corner[3])),
+                            piece(bottom, lower, corners[1], (v_lower, at_corner[1])),
+                            piece(top, corners[2], upper, (at_corner[2], v_upper)),
+                        ],
+                        scale,
+                        check=False,
+                    )
+                    first = [parts[0], cut, parts[1], left]
+                    second = [parts[2], right, parts[3], reversed_side(cut)]
                 else:
                     d = y0 + fraction * box.height
                     n = sampler.points * box.width / perimeter
                     cut = sampler.side(function, complex(x0, d), complex(x1, d), n, scale)
                     west, east = cut[0][0], cut[0][-1]
-                    first = [
-                        bottom,
-                        sampler.piece(function, right, corners[1], east, scale),
-                        reversed_side(cut),
-                        sampler.piece(function, left, west, corners[0], scale),
-                    ]
-                    second = [
-                        cut,
-                        sampler.piece(function, right, east, corners[2], scale),
-                        top,
-                        sampler.piece(function, left, corners[3], west, scale),
-                    ]
+                    v_west, v_east = cut[1][0], cut[1][-1]
+                    parts = sampler.refine_all(
+                        function,
+                        [
+                            piece(right, corners[1], east, (at_corner[1], v_east)),
+                            piece(left, west, corners[0], (v_west, at_corner[0])),
+                            piece(right, east, corners[2], (v_east, at_corner[2])),
+                            piece(left, corners[3], west, (at_corner[3], v_west)),
+                        ],
+                        scale,
+                        check=False,
+                    )
+                    first = [bottom, parts[0], reversed_side(cut), parts[1]]
+                    second = [cut, parts[2], top, parts[3]]
             except Unresolved:
                 continue
             children = (first, second)
@@ -236,7 +298,9 @@ class ArgumentPrinciple(RootFinder):
         coefficients = [(-1) ** k * e[k] for k in range(count + 1)]
         return np.roots(coefficients) + z0
 
-    def _locate(self, function, box: Region, points, values, count, scale):
+    def _locate(self, function, sampled, box: Region, points, values, count, scale):
+        """The roots in ``box`` from its contour's moments (``values``: ``sampled`` there),
+        polished by Newton on ``function``; None when they do not account for ``count``."""
         seeds = self._moments(points, values, count)
         if not np.all(np.isfinite(seeds)):
             return None
@@ -264,12 +328,12 @@ class ArgumentPrinciple(RootFinder):
                     (centre.imag - radius, centre.imag + radius),
                 )
                 try:
-                    _, vals = self.sampler.contour(function, small, scale)
+                    _, vals = self.sampler.contour(sampled, small, scale)
                 except Unresolved:
                     return None
                 if winding(vals) != m:
                     return None
-                out.extend(self._separate(function, small, centre, m, scale))
+                out.extend(self._separate(function, sampled, small, centre, m, scale))
             else:
                 out.append(Root(complex(centre), 1))
         if sum(r.multiplicity for r in out) != count:
@@ -281,11 +345,13 @@ class ArgumentPrinciple(RootFinder):
             for r, q in zip(out, res, strict=True)
         ]
 
-    def _separate(self, function, small: Region, centre, m: int, scale: float) -> list[Root]:
+    def _separate(
+        self, function, sampled, small: Region, centre, m: int, scale: float
+    ) -> list[Root]:
         """``m`` roots counted in the small square ``small``: distinct if Newton can tell
         them apart from the square's own (accurate) moments, else one ``m``-fold root."""
         try:
-            points, values = self.sampler.contour(function, small, scale)
+            points, values = self.sampler.contour(sampled, small, scale)
         except Unresolved:
             points = None
         if points is not None:

@@ -55,11 +55,24 @@ class ContourSampler:
         points = np.linspace(a, b, max(int(n), 4) + 1)
         return self.refine(function, points, function(points), scale, check=True)
 
-    def sides(self, function: LogFunction, box: Region, scale: float) -> list[Side]:
-        """The four sides of ``box``, counter-clockwise from the lower left corner."""
+    def initial_points(self, box: Region) -> list[np.ndarray]:
+        """The first samples of the four sides of ``box`` (counter-clockwise from the lower
+        left corner, each from its start corner to its end)."""
         corners = box.corners()
         n = max(4, self.points // 4)
-        return [self.side(function, corners[i], corners[(i + 1) % 4], n, scale) for i in range(4)]
+        return [np.linspace(corners[i], corners[(i + 1) % 4], n + 1) for i in range(4)]
+
+    def sides(self, function: LogFunction, box: Region, scale: float, values=None) -> list[Side]:
+        """The four sides of ``box``, counter-clockwise from the lower left corner.
+
+        ``values``: ``log F`` at :meth:`initial_points`, if already evaluated (four
+        arrays); otherwise they are evaluated here, in one call.
+        """
+        points = self.initial_points(box)
+        if values is None:
+            flat = function(np.concatenate(points))
+            values = np.split(flat, np.cumsum([len(p) for p in points])[:-1])
+        return self.refine_all(function, list(zip(points, values, strict=True)), scale, True)
 
     def contour(self, function: LogFunction, box: Region, scale: float) -> Side:
         """Samples around ``box`` (closed, counter-clockwise) and ``log F`` there."""
@@ -70,52 +83,97 @@ class ContourSampler:
         then halve every interval once more to make sure that no winding hid between two
         samples (a change of ``2 pi k + small`` looks small), and go on until that holds.
 
+        The check is kept per interval: an interval is *checked* when it is one half of
+        an interval that passed. The intervals halved are those that fail and those that
+        pass unchecked, until every interval passes checked; so every final interval
+        passes and so does its parent, which is what halving every interval at the end
+        establishes, without halving again the intervals already checked when one
+        elsewhere fails.
+
         Raises
         ------
         Unresolved
             When an interval shorter than ``1e-13 * scale`` still changes too much (a root
             on the edge), or after 80 rounds of halving.
         """
+        return self.refine_all(function, [(points, values)], scale, check)[0]
+
+    def refine_all(
+        self, function: LogFunction, sides: list[Side], scale: float, check: bool
+    ) -> list[Side]:
+        """:meth:`refine` of several sides at once: one evaluation of ``function`` per
+        round of halving for all of them (the growth rates are evaluated in batches)."""
         floor = 1e-13 * scale
-        verified = not check
+        points = [np.asarray(p, complex) for p, _ in sides]
+        values = [np.asarray(v, complex) for _, v in sides]
+        checked = [np.full(len(p) - 1, not check) for p in points]
         for _ in range(80):
-            d = np.diff(values)
-            jump = (np.abs(wrap_phase(d.imag)) > self.max_step) | (
-                np.abs(d.real) > self.max_log_step
+            plan = []
+            for i in range(len(points)):
+                jump = self._too_coarse(points[i], values[i])
+                idx = np.flatnonzero(jump | ~checked[i])
+                if idx.size:
+                    if np.min(np.abs(points[i][idx + 1] - points[i][idx])) < floor:
+                        raise Unresolved
+                    plan.append((i, idx, jump[idx]))
+            if not plan:
+                return list(zip(points, values, strict=True))
+            middles = [0.5 * (points[i][idx] + points[i][idx + 1]) for i, idx, _ in plan]
+            new = np.split(
+                function(np.concatenate(middles)), np.cumsum([len(m) for m in middles])[:-1]
             )
-            jump |= ~np.isfinite(d)
-            if not np.any(jump):
-                if verified:
-                    return points, values
-                jump[:] = True  # the a-posteriori check: every interval halved once
-                verified = True
-            else:
-                verified = not check
-            idx = np.flatnonzero(jump)
-            if np.min(np.abs(points[idx + 1] - points[idx])) < floor:
-                raise Unresolved
-            middle = 0.5 * (points[idx] + points[idx + 1])
-            new = function(middle)
-            points = np.insert(points, idx + 1, middle)
-            values = np.insert(values, idx + 1, new)
+            for (i, idx, failed), middle, fresh in zip(plan, middles, new, strict=True):
+                points[i] = np.insert(points[i], idx + 1, middle)
+                values[i] = np.insert(values[i], idx + 1, fresh)
+                # Both halves of an interval that passed are checked (without ``check``
+                # every interval counts as checked); the halves of one that failed are not.
+                children = ~failed | (not check)
+                checked[i] = np.insert(checked[i], idx + 1, children)
+                checked[i][idx + np.arange(len(idx))] = children
         raise Unresolved
 
-    def piece(
-        self, function: LogFunction, side: Side, start: complex, end: complex, scale: float
-    ) -> Side:
+    def _too_coarse(self, points: np.ndarray, values: np.ndarray) -> np.ndarray:
+        """Which intervals change too much, shape (n - 1,) of bool.
+
+        An interval fails when ``arg F`` changes across it by more than ``max_step`` or
+        ``log |F|`` by more than ``max_log_step``, or when it would at the rate of change
+        of a neighbour (its change per unit length times this interval's length): a long
+        interval next to short ones that turn fast is where a whole turn can hide (a
+        change of ``2 pi k + small`` looks small, and so do its halves when ``k`` is
+        even), so the sampling is kept graded.
+        """
+        d = np.diff(values)
+        length = np.abs(np.diff(points))
+        with np.errstate(invalid="ignore"):
+            turn = np.abs(wrap_phase(d.imag))
+            stretch = np.abs(d.real)
+        jump = (turn > self.max_step) | (stretch > self.max_log_step) | ~np.isfinite(d)
+        if len(d) > 1:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rates = np.maximum(turn / self.max_step, stretch / self.max_log_step) / length
+            rates = np.where(np.isfinite(rates), rates, 0.0)
+            neighbour = np.zeros(len(d))
+            neighbour[1:] = rates[:-1]
+            neighbour[:-1] = np.maximum(neighbour[:-1], rates[1:])
+            jump |= neighbour * length > 1.0
+        return jump
+
+    @staticmethod
+    def piece(side: Side, start: complex, end: complex, ends) -> Side:
         """The part of a sampled side between two of its points (in the side's direction
-        or against it), with the samples it already has; the ends must be sampled points
-        of the side or of a cut through it (their values are looked up)."""
+        or against it), with the samples it already has, not yet refined (give it to
+        :meth:`refine_all` without ``check``). ``ends``: ``log F`` at ``start`` and
+        ``end``, which are sampled points of the side or of a cut through it."""
         points, values = side
         a, b = points[0], points[-1]
         t = ((points - a) / (b - a)).real
         ts, te = ((start - a) / (b - a)).real, ((end - a) / (b - a)).real
         low, high = min(ts, te), max(ts, te)
         inside = (t > low + 1e-12) & (t < high - 1e-12)
-        ends = function(np.array([start, end]))
-        pts = np.concatenate([[start], points[inside][:: 1 if te > ts else -1], [end]])
-        vals = np.concatenate([[ends[0]], values[inside][:: 1 if te > ts else -1], [ends[1]]])
-        return self.refine(function, pts, vals, scale, check=False)
+        order = slice(None, None, 1 if te > ts else -1)
+        pts = np.concatenate([[start], points[inside][order], [end]])
+        vals = np.concatenate([[ends[0]], values[inside][order], [ends[1]]])
+        return pts, vals
 
 
 def winding(values) -> int:
