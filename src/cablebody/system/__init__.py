@@ -16,6 +16,7 @@ omega=...)``) from the lines linearised about it.
 
 from __future__ import annotations
 
+from .impedance import SystemImpedance, line_dynamic_stiffness, mooring_impedance
 from .model import (
     LineType,
     System,
@@ -27,7 +28,6 @@ from .model import (
     load_system,
     system_from_dict,
 )
-from .impedance import SystemImpedance, line_dynamic_stiffness, mooring_impedance
 from .moordyn import MoorDynExtras, read_moordyn, to_moordyn, write_moordyn
 from .newton import SystemEquilibriumError, SystemSeabedWarning, offset_curve, statics
 from .plot import plot_offset_curve, plot_plan
