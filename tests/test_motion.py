@@ -89,7 +89,7 @@ anchor = ["0 m", "-120 m"]
         ('heave = { amplitude = "1 m", period = "-3 s" }', ["motion.heave", "period"]),
         ('heave = { amplitude = "1 m", period = "3 m" }', ["motion.heave.period", "time"]),
         ('heave = { amplitude = "1 m", period = "3 s", phase = "1 m" }', ["phase", "angle"]),
-        ("", ["motion", "at least one of 'surge', 'sway' and 'heave'"]),
+        ("", ["motion", "at least one of 'surge', 'sway', 'heave' and 'sea'"]),
     ],
 )
 def test_bad_motion_is_one_line_exit_2(tmp_path, motion, fragments):

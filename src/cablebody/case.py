@@ -260,6 +260,8 @@ class Case(BaseModel):
             raise ValueError("[seabed] is only used with [ends] (a moored line)")
         if self.ends is not None and self.body is not None:
             raise ValueError("a body is carried by [tow] or [tether] cases, not by [ends]")
+        if self.motion is not None and self.motion.sea is not None:
+            self._check_sea_motion()
         if self.rao is not None and self.buoy is not None:
             raise ValueError(
                 "[rao] moves the top end of a line with a vessel; a [buoy] moves with the "
@@ -288,6 +290,25 @@ class Case(BaseModel):
         except ValueError as error:
             raise ValueError(f"cable: {error}") from None
         return self
+
+    def _check_sea_motion(self) -> None:
+        """``[motion] sea`` needs the sea and the vessel's RAO, and an RAO that covers the
+        sea (as the frequency domain's sea states: 1 % of its variance outside at most)."""
+        from .waves import energy_outside
+
+        if self.waves is None or self.rao is None:
+            missing = " and ".join(
+                f"[{name}]" for name in ("waves", "rao") if getattr(self, name) is None
+            )
+            raise ValueError(f"motion.sea: the top end moves with the sea: give {missing}")
+        low, high = self.rao.omega_range
+        outside = energy_outside(self.waves, low, high)
+        if outside > 0.01:
+            raise ValueError(
+                f"motion.sea: the [rao] covers {low:.4g}-{high:.4g} rad/s, which leaves out "
+                f"{100 * outside:.2g} % of the sea's variance (at most 1 %): extend its table"
+            )
+        self.motion.in_sea(self.waves, self.rao)  # a table given where the sea moves it
 
     def _stream_moves(self) -> bool:
         return not self.fluid.is_quiescent or (self.tow is not None and self.tow.speed != 0)

@@ -14,6 +14,14 @@ the frequency domain's convention, so its complex amplitude is ``A e^{i phase}``
 interpolated by a monotone cubic (PCHIP) and held at its end values. Surge, sway and heave
 are along the earth's x, y and z axes.
 
+With ``[waves]`` and ``[rao]`` in the case, ``sea = { seed = 1, harmonics = 200 }`` adds the
+top end's response to that sea: one realisation of the random sea as a sum of
+``harmonics`` harmonics (:class:`SeaMotion`), each wave component moving the top end
+through the RAO::
+
+    [motion]
+    sea = { seed = 7 }
+
 ``ramp`` multiplies the displacement by a half-cosine rising from 0 to 1 over its duration,
 so that the motion starts from rest at the static position (without it a harmonic with
 ``cos(phase) != 0`` would jump at ``t = 0``). Unless given it lasts the longest harmonic
@@ -31,7 +39,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from ._memo import IdentityMemo
 from .units import Angle, Length, Time, bounded
 
-__all__ = ["Harmonic", "Motion", "MotionTable"]
+__all__ = ["Harmonic", "Motion", "MotionTable", "SeaMotion"]
 
 _MODEL = ConfigDict(extra="forbid", frozen=True)
 #: Interpolants of the motion tables (kept outside the models: see :mod:`cablebody._memo`).
@@ -102,6 +110,62 @@ class MotionTable(BaseModel):
 Component = Harmonic | tuple[Harmonic, ...] | MotionTable | None
 
 
+class SeaMotion(BaseModel):
+    r"""One realisation of the case's random sea (``[waves]``) moving the top end through
+    the case's ``[rao]``.
+
+    The spectrum's band (:meth:`~cablebody.waves.WaveSpectrum.grid`: a fifth of the peak
+    frequency to ten times it) is cut into ``harmonics`` bins, geometrically; in bin ``k``
+    of width :math:`\Delta\omega_k` a wave component of a frequency drawn uniformly in the
+    bin and a phase :math:`\varepsilon_k` drawn uniformly in :math:`[0, 2\pi)` (both from
+    ``seed``) has the amplitude :math:`a_k = \sqrt{2 S(\omega_k) \Delta\omega_k}`, so that
+    the elevation's variance :math:`\sum a_k^2 / 2` is the spectrum's :math:`m_0` (the
+    random-phase model; the drawn frequencies keep the record from repeating within
+    :math:`2\pi/\Delta\omega`). The top end moves by
+    :math:`\mathrm{Re}(\mathrm{RAO}(\omega_k)\, a_k e^{i(\omega_k t + \varepsilon_k)})`
+    along each axis: a harmonic of the motion (those below 1e-6 of an axis's largest are
+    left out).
+
+    Attributes
+    ----------
+    seed : int
+        Of the random frequencies and phases (the same seed gives the same sea).
+    harmonics : int
+        Wave components.
+    """
+
+    model_config = _MODEL
+
+    seed: int = Field(default=0, ge=0)
+    harmonics: int = Field(default=200, ge=10, le=5000)
+
+    def components(self, spectrum, rao) -> tuple[tuple[Harmonic, ...], ...]:
+        """The (surge, sway, heave) harmonics of this realisation, m."""
+        rng = np.random.default_rng(self.seed)
+        edges = spectrum.grid(self.harmonics + 1)
+        width = np.diff(edges)
+        omega = edges[:-1] + width * rng.uniform(size=width.size)
+        phase = rng.uniform(0.0, 2.0 * math.pi, size=width.size)
+        amplitude = np.sqrt(2.0 * np.asarray(spectrum.density(omega), float) * width)
+        transfer = rao.transfer(omega)  # (k, 3) complex, m/m
+        out = []
+        for axis in range(3):
+            motion = transfer[:, axis] * amplitude
+            # components a million times below the largest add nothing but cost
+            keep = np.abs(motion) > 1e-6 * np.max(np.abs(motion), initial=0.0)
+            motion, omega_kept, phase_kept = motion[keep], omega[keep], phase[keep]
+            terms = tuple(
+                Harmonic(
+                    amplitude=float(abs(m)),
+                    period=float(2.0 * math.pi / w),
+                    phase=float((e + np.angle(m)) % (2.0 * math.pi)),
+                )
+                for m, w, e in zip(motion, omega_kept, phase_kept, strict=True)
+            )
+            out.append(terms)
+        return tuple(out)
+
+
 class Motion(BaseModel):
     """Prescribed displacement of the top end about its static position (module docs).
 
@@ -118,6 +182,7 @@ class Motion(BaseModel):
     surge: Component = None
     sway: Component = None
     heave: Component = None
+    sea: SeaMotion | None = None
     ramp: Time | None = Field(default=None, ge=0)
 
     @field_validator("surge", "sway", "heave", mode="before")
@@ -131,9 +196,40 @@ class Motion(BaseModel):
 
     @model_validator(mode="after")
     def _something_moves(self):
-        if all(c is None for c in self.components):
-            raise ValueError("give at least one of 'surge', 'sway' and 'heave'")
+        if all(c is None for c in self.components) and self.sea is None:
+            raise ValueError("give at least one of 'surge', 'sway', 'heave' and 'sea'")
         return self
+
+    def in_sea(self, spectrum, rao) -> Motion:
+        """This motion with its ``sea`` realised as harmonics of the three components
+        (added to those given), for the case's ``spectrum`` and ``rao``; itself without a
+        ``sea``.
+
+        Raises
+        ------
+        ValueError
+            When a component given as a table would have the sea added to it.
+        """
+        if self.sea is None:
+            return self
+        fields = {"ramp": self.ramp}
+        for name, given, waves in zip(
+            ("surge", "sway", "heave"),
+            self.components,
+            self.sea.components(spectrum, rao),
+            strict=True,
+        ):
+            if isinstance(given, MotionTable) and waves:
+                raise ValueError(
+                    f"motion.{name}: a table cannot take the sea's motion as well (give "
+                    "the sea alone, or harmonics)"
+                )
+            own = given if isinstance(given, tuple) else (() if given is None else (given,))
+            terms = tuple(own) + waves
+            fields[name] = terms if terms else None
+        if all(fields[name] is None for name in ("surge", "sway", "heave")):
+            raise ValueError("motion.sea: the [rao] moves the top end in no direction")
+        return Motion(**fields)
 
     @property
     def components(self) -> tuple[Component, Component, Component]:
@@ -163,10 +259,15 @@ class Motion(BaseModel):
         t_array = np.atleast_1d(np.asarray(t, float))
         out = np.zeros((3, 3, t_array.size))
         for axis, component in enumerate(self.components):
-            terms = component if isinstance(component, tuple) else (component,)
-            for term in terms:
-                if term is not None:
-                    out[:, axis, :] += term.derivatives(t_array)
+            if isinstance(component, tuple):  # a sum of harmonics, in one array operation
+                a, w, phase = _SPLINES(component, _harmonic_arrays)
+                angle = w[:, None] * t_array[None, :] + phase[:, None]
+                cos, sin = np.cos(angle), np.sin(angle)
+                out[0, axis, :] += a @ cos
+                out[1, axis, :] -= (a * w) @ sin
+                out[2, axis, :] -= (a * w * w) @ cos
+            elif component is not None:
+                out[:, axis, :] += component.derivatives(t_array)
         out = _ramped(out, t_array, self.ramp_duration)
         return out[..., 0] if np.ndim(t) == 0 else out
 
@@ -181,6 +282,14 @@ class Motion(BaseModel):
     def acceleration(self, t) -> np.ndarray:
         """Acceleration of the top end at ``t``, m/s^2."""
         return self.derivatives(t)[2]
+
+
+def _harmonic_arrays(terms: tuple[Harmonic, ...]) -> tuple[np.ndarray, ...]:
+    """Amplitudes (m), angular frequencies (rad/s) and phases (rad) of a sum of harmonics."""
+    return tuple(
+        np.array([getattr(h, name) for h in terms], float)
+        for name in ("amplitude", "omega", "phase")
+    )
 
 
 def _ramped(rows: np.ndarray, t: np.ndarray, duration: float) -> np.ndarray:

@@ -105,7 +105,7 @@ def simulate(
         raise InputError(f"duration: expected a positive number of seconds, got {duration!r}")
     line = line_of(case)
     if motion is None and case.motion is not None:
-        motion = _case_motion(case.motion, line.top)
+        motion = _case_motion(case.motion.in_sea(case.waves, case.rao), line.top)
     if motion is not None and line.configuration is Configuration.TETHERED:
         raise InputError("motion: a tethered line's top end is its body, which moves freely")
     model = LumpedLine.from_line(line, settings)
