@@ -204,3 +204,53 @@ def test_the_result_type():
     assert isinstance(impedance, SystemImpedance)
     assert impedance.bodies == ("vessel",)
     assert math.isfinite(abs(impedance.dynamic_stiffness["vessel"][0, 0, 0]))
+
+
+def test_the_command_line_reads_the_systems_frequency_section(tmp_path):
+    """``cablebody frequency SYSTEM`` with a ``[frequency]`` section: the summary, the
+    JSON (the same numbers as ``cb.frequency``), the NetCDF file and a figure per body;
+    without the section: one line, exit 2."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from cablebody.cli import app
+    from cablebody.io import read_netcdf
+
+    text = (EXAMPLES / "system_oc3_hywind.toml").read_text()
+    path = tmp_path / "oc3.toml"
+    path.write_text(
+        text + '\n[frequency]\nvalues = ["0.2 rad/s", "0.6 rad/s"]\ndrag = "jacobian"\n'
+    )
+    runner = CliRunner()
+    shown = runner.invoke(
+        app,
+        [
+            "frequency",
+            str(path),
+            "--out",
+            str(tmp_path / "k.nc"),
+            "--plot",
+            str(tmp_path / "plots"),
+        ],
+    )
+    assert shown.exit_code == 0, shown.output
+    assert "mooring impedance at 1 body" in shown.output
+    assert (tmp_path / "plots" / "oc3_impedance_spar.png").stat().st_size > 0
+    stored = read_netcdf(tmp_path / "k.nc")
+    expected = cb.frequency(cb.load_case(path))
+    np.testing.assert_allclose(
+        stored["mooring_dynamic_stiffness"].values[0],
+        expected.dynamic_stiffness["spar"],
+        rtol=1e-12,
+    )
+    printed = runner.invoke(app, ["frequency", str(path), "--json"])
+    summary = json.loads(printed.stdout)
+    first = summary["bodies"]["spar"]["frequencies"][0]
+    assert first["omega"] == pytest.approx(0.2)
+    assert first["diagonal"]["z"]["real"] == pytest.approx(
+        expected.dynamic_stiffness["spar"][0, 2, 2].real, rel=1e-12
+    )
+    missing = runner.invoke(app, ["frequency", str(EXAMPLES / "system_oc3_hywind.toml")])
+    assert missing.exit_code == 2
+    assert "no [frequency] section" in missing.stderr and len(missing.stderr.splitlines()) == 1

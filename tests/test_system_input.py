@@ -155,8 +155,10 @@ def test_dataset_and_plot_carry_the_result():
     assert len(panels) == 2 and len(panels[1].lines) == len(result.system.lines)
 
 
-def test_a_current_is_refused_before_solving():
+def test_a_current_without_a_drag_law_is_refused_naming_the_line():
+    """A system in a current solves its lines by the shooting, with their drag: a line
+    type without a drag law is refused in one line naming the line and the key."""
     text = TEXT.replace('gravity = "9.81 m/s^2"', 'gravity = "9.81 m/s^2"\ncurrent = "0.5 m/s"')
     system = cs.system_from_dict(tomllib.loads(text))
-    with pytest.raises(cb.NotApplicableError, match=r"fluid\.current: the statics of a system"):
+    with pytest.raises(cb.InputError, match=r"^lines\[0\] \('line1'\): cable\.drag: [^\n]*$"):
         cs.statics(system)

@@ -238,3 +238,62 @@ def test_a_line_below_the_seabed_is_warned_of():
         cs.SystemSeabedWarning, match=r"line 'rope1' reaches z = .* below the seabed"
     ):
         cs.statics(system.with_sections(lines=longer))
+
+
+# --------------------------------------------------------------------------- quick lines
+def two_point_system(anchor, fairlead, seabed_depth, **cable) -> cs.System:
+    """One uniform line between two fixed points (the anchor on a seabed if given)."""
+    data = {
+        "fluid": {"density": 1025.0},
+        "points": [
+            {"name": "anchor", "type": "fixed", "position": anchor},
+            {"name": "fairlead", "type": "fixed", "position": fairlead},
+        ],
+        "lines": [{"name": "line", "ends": ["anchor", "fairlead"], "cable": cable}],
+    }
+    if seabed_depth is not None:
+        data["seabed"] = {"depth": seabed_depth, "friction": cable.pop("seabed_friction", 0.0)}
+    return cs.System.model_validate(data)
+
+
+CHAIN = {"diameter": 0.076, "mass_per_length": 110.0, "axial_stiffness": 6e8}
+QUICK_LINES = {
+    "grounded": ([-400.0, 30.0, -100.0], [0.0, 0.0, -2.0], 100.0, {"length": 420.0}),
+    "grounded_friction": (
+        [-400.0, 30.0, -100.0],
+        [0.0, 0.0, -2.0],
+        100.0,
+        {"length": 420.0, "seabed_friction": 0.8},
+    ),
+    "suspended": ([-300.0, -50.0, -100.0], [0.0, 0.0, -2.0], None, {"length": 360.0}),
+    "buoyant": (
+        [-100.0, 20.0, -100.0],
+        [0.0, 0.0, -20.0],
+        None,
+        {"length": 150.0, "diameter": 0.5, "mass_per_length": 60.0},
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(QUICK_LINES))
+def test_quick_line_is_the_full_line(name):
+    """The Newton iterations' closed-form line (``forces._quick_line``) gives the same end
+    forces and 6x6 end stiffness as the line's two-point ``StaticsResult`` and its
+    ``line_stiffness`` (the same closed form: to 1e-12 of the largest entry)."""
+    from cablebody.system import forces
+
+    anchor, fairlead, depth, cable = QUICK_LINES[name]
+    system = two_point_system(anchor, fairlead, depth, **{**CHAIN, **cable})
+    positions = {point.name: np.array(point.position, float) for point in system.points}
+    record = forces._uniform_record(system, "line")
+    quick, operator = forces._quick_line(system, 0, positions, record)
+    result = forces._solve_line(system, 0, positions).result
+    expected = line_stiffness(result)
+    assert (result.length_on_seabed > 0) == name.startswith("grounded")
+    scale = np.abs(expected.matrix).max()
+    np.testing.assert_allclose(operator.matrix, expected.matrix, rtol=0, atol=1e-12 * scale)
+    for mine, theirs in ((operator.force_bottom, expected.force_bottom),
+                         (operator.force_top, expected.force_top)):  # fmt: skip
+        np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-12 * result.top_tension)
+    assert quick.top_tension == pytest.approx(result.top_tension, rel=1e-12)
+    assert quick.bottom_tension == pytest.approx(result.bottom_tension, rel=1e-12)

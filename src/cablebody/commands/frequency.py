@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from ..frequency.result import FrequencyResult
     from ..frequency.sea import SeaStateResponse
     from ..frequency.towed import TowedResponse
+    from ..system.impedance import SystemImpedance
 
 __all__ = ["command", "format_summary", "write_plots"]
 
@@ -37,9 +38,12 @@ def format_summary(result: FrequencyResult | TowedResponse, source: str | Path) 
     import numpy as np
 
     from ..frequency.towed import TowedResponse
+    from ..system.impedance import SystemImpedance
 
     if isinstance(result, TowedResponse):
         return _towed_summary(result, source)
+    if isinstance(result, SystemImpedance):
+        return _system_summary(result, source)
 
     omega = result.omega
     operators = result.velocity_operators
@@ -73,6 +77,35 @@ def format_summary(result: FrequencyResult | TowedResponse, source: str | Path) 
         )
     if result.sea is not None:
         lines.extend(_sea_lines(result.sea))
+    return "\n".join(lines)
+
+
+def _system_summary(result: SystemImpedance, source: str | Path) -> str:
+    """The mooring's dynamic stiffness at each body: its diagonal at a few frequencies."""
+    import numpy as np
+
+    from ..system.model import DOF_NAMES
+
+    omega = result.omega
+    lines = [
+        f"{source}: mooring impedance at {len(result.bodies)} "
+        f"bod{'y' if len(result.bodies) == 1 else 'ies'}, {omega.size} frequencies, "
+        f"{omega[0]:.4g} to {omega[-1]:.4g} rad/s (drag linearisation: {result.drag}"
+        + (f", {result.amplitude:g} m" if result.amplitude is not None else "")
+        + ")"
+    ]
+    shown = np.unique(np.linspace(0, omega.size - 1, min(omega.size, 6)).round().astype(int))
+    for body in result.bodies:
+        static = np.diag(result.static_stiffness[body])
+        lines.append(
+            f"  body {body!r}: static stiffness diagonal (SI) "
+            + ", ".join(f"{d} {v:.4g}" for d, v in zip(DOF_NAMES, static, strict=True))
+        )
+        lines.append("    omega (rad/s)  " + "".join(f"{'K_' + d:>22}" for d in DOF_NAMES[:3]))
+        k = result.dynamic_stiffness[body]
+        for i in shown:
+            values = "".join(f"{k[i, j, j].real:11.4g}{k[i, j, j].imag:+10.3g}j" for j in range(3))
+            lines.append(f"    {omega[i]:13.5g}  {values}")
     return "\n".join(lines)
 
 
@@ -127,7 +160,17 @@ def write_plots(result: FrequencyResult, plot: PlotTarget) -> list[Path]:
     the RAOs, one file each (``<case>_<kind>.png``); returns the paths."""
     from ..frequency.towed import TowedResponse
     from ..plotting.frequency import frequency_plot_kinds
+    from ..system.impedance import SystemImpedance
 
+    if isinstance(result, SystemImpedance):  # a system: one figure per body
+        paths = []
+        for body in result.bodies:
+            figure = new_figure((7, 5))
+            result.plot(ax=figure.add_subplot(), body=body)
+            path = plot.file(f"impedance_{body}")
+            figure.savefig(path, dpi=110)
+            paths.append(path)
+        return paths
     if isinstance(result, TowedResponse):  # a towed system: one figure
         figure = new_figure((7, 5))
         result.plot(ax=figure)
@@ -170,7 +213,8 @@ def command(
 ) -> None:
     """Frequency response of the cable in CASE (its [frequency] section): Breslin's
     force operators and, with a [buoy], the buoy's RAOs and natural frequencies; for a
-    towed case, the transfer functions from the towing point's surge and heave."""
+    towed case, the transfer functions from the towing point's surge and heave; for a
+    system, the mooring's 6x6 impedance at each body."""
     target = check_plot_target(plot, case_file, figures=None)
     check_output_file(out)
     case = load_case_or_fail(case_file)

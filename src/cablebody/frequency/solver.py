@@ -118,8 +118,6 @@ def _system(system, equilibrium, omega, overrides):
     from ..system.impedance import mooring_impedance
     from ..system.result import SystemStaticsResult
 
-    if omega is None:
-        raise CaseError("frequency: a system needs its frequencies: omega=[...] (rad/s)")
     known = {"drag", "amplitude", "method", "segments", "rtol"}
     unknown = sorted(set(overrides) - known)
     if unknown:
@@ -127,6 +125,16 @@ def _system(system, equilibrium, omega, overrides):
             f"frequency: {unknown[0]!r} is not a setting of a system's impedance "
             f"(expected one of {', '.join(sorted(known))})"
         )
+    settings = system.frequency
+    if omega is None:
+        if settings is None:
+            raise CaseError(
+                "frequency: a system needs its frequencies: a [frequency] section or "
+                "omega=[...] (rad/s)"
+            )
+        omega = settings.angular_frequencies()
+    if settings is not None:
+        overrides = {name: getattr(settings, name) for name in known} | overrides
     if equilibrium is not None and not isinstance(equilibrium, SystemStaticsResult):
         raise CaseError("frequency: equilibrium= must be the system's cb.statics result")
     equilibrium = equilibrium if equilibrium is not None else statics(system)

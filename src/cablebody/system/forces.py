@@ -25,12 +25,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._memo import IdentityMemo
 from ..case import Case, CaseError, Ends, Seabed, StaticsSettings
 from ..errors import InputError, NotApplicableError, StaticsError
+from ..statics.stiffness import LineStiffness
 from .model import DOF_NAMES, System
 from .rotation import angular_map, cross_matrix, rotation_matrix
 
-__all__ = ["Layout", "LineState", "State", "evaluate", "line_end_stiffness"]
+__all__ = ["Layout", "LineState", "QuickLine", "State", "evaluate", "line_end_stiffness"]
 
 
 def line_end_stiffness(result):
@@ -111,6 +113,26 @@ class LineState:
     bottom: str
     warnings: tuple = ()  # what its statics warned of (warnings.WarningMessage)
 
+    @property
+    def top_tension(self) -> float:
+        return self.result.top_tension
+
+    @property
+    def bottom_tension(self) -> float:
+        return self.result.bottom_tension
+
+
+@dataclass(frozen=True)
+class QuickLine:
+    """A uniform line in still water solved by the closed-form catenary alone, during the
+    iterations (:func:`evaluate` with ``full=False``)."""
+
+    top: str
+    bottom: str
+    top_tension: float
+    bottom_tension: float
+    may_warn: bool  # near what its statics checks (above the surface, below the seabed, strain)
+
 
 @dataclass(frozen=True)
 class State:
@@ -126,6 +148,7 @@ class State:
     hydrostatic: np.ndarray
     force_scale: float
     length_scale: float
+    full: bool = True  # every line's StaticsResult and its accurate stiffness
 
     def jacobian(self, system: System, layout: Layout) -> np.ndarray:
         """``d(generalised_force)/du`` with the angles as coordinates, shape (n, n)."""
@@ -144,8 +167,17 @@ def _angle_map(system: System, layout: Layout, u: np.ndarray) -> np.ndarray:
     return mapping
 
 
-def evaluate(system: System, layout: Layout, u: np.ndarray) -> State:
+def evaluate(
+    system: System, layout: Layout, u: np.ndarray, full: bool = True, jacobian: bool = True
+) -> State:
     """Solve every line at coordinates ``u`` and assemble forces and stiffnesses.
+
+    With ``full=False`` (the Newton iterations) a uniform line in still water is solved by
+    the closed-form catenary alone (:func:`_quick_line`: the same end forces and
+    stiffness, without building its :class:`~cablebody.statics.result.StaticsResult`),
+    and the state's ``lines`` hold :class:`QuickLine` entries; the equilibrium's state is
+    evaluated in full. With ``jacobian=False`` the stiffness of a line in a current (by
+    differences) is left out (zero): the forces alone.
 
     Raises
     ------
@@ -159,20 +191,31 @@ def evaluate(system: System, layout: Layout, u: np.ndarray) -> State:
     line_force = np.zeros(n)
     stiffness = np.zeros((n, n))
     lines, scales = {}, [0.0]
+    current = not system.fluid.is_quiescent  # the stiffness by differences (current.py)
     for index, line in enumerate(system.lines):
-        state = _solve_line(system, index, positions)
-        lines[line.name] = state
+        record = None if full else _uniform_record(system, line.name)
         try:
-            operator = line_end_stiffness(state.result)
+            if record is not None:
+                state, operator = _quick_line(system, index, positions, record)
+            else:
+                state = _solve_line(system, index, positions)
+                if current and not jacobian:
+                    operator = LineStiffness(np.zeros((6, 6)), *_end_forces(state.result))
+                elif current:
+                    levels = 3 if full else 0
+                    operator = _current_line_stiffness(system, index, state, levels)
+                else:
+                    operator = line_end_stiffness(state.result)
         except NotApplicableError as error:
             raise NotApplicableError(f"line {line.name!r}: {error}") from None
+        lines[line.name] = state
         G = np.vstack([maps[state.bottom], maps[state.top]])
         stiffness += G.T @ np.asarray(operator.matrix, float) @ G  # eq. 3.1
         for name, force in ((state.bottom, operator.force_bottom), (state.top, operator.force_top)):
             line_force += maps[name].T @ force
             if name in levers:  # the geometric term of eq. 3.1
                 _turn_lever(stiffness, *levers[name], np.asarray(force, float))
-        scales.append(max(state.result.top_tension, state.result.bottom_tension))
+        scales.append(max(state.top_tension, state.bottom_tension))
     force = line_force.copy()
     body_stiffness = np.zeros((n, n))
     hydrostatic = np.zeros((n, n))
@@ -204,6 +247,7 @@ def evaluate(system: System, layout: Layout, u: np.ndarray) -> State:
         hydrostatic=hydrostatic,
         force_scale=max(scales),
         length_scale=max(arms),
+        full=full,
     )
 
 
@@ -295,35 +339,68 @@ _ON_SEABED = 1e-9
 def _solve_line(system: System, index: int, positions: dict) -> LineState:
     """Statics of line ``index`` between its ends' positions: the lower end is its anchor
     (bottom), the higher its fairlead (top); ties keep the order of ``ends``."""
-    from .. import statics
-
     line = system.lines[index]
     first, second = line.ends
     if positions[second][2] < positions[first][2]:
         first, second = second, first
     anchor, fairlead = positions[first], positions[second]
-    seabed = None
-    if system.seabed is not None:
-        level = system.seabed_level
-        if abs(anchor[2] - level) <= _ON_SEABED * system.seabed.depth:
-            seabed = Seabed(friction=system.seabed.friction)
+    seabed = _on_seabed(system, anchor)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = _line_statics(system, index, anchor, fairlead, seabed, (first, second))
+    return LineState(result=result, top=second, bottom=first, warnings=tuple(caught))
+
+
+def _line_statics(system: System, index: int, anchor, fairlead, seabed: bool, names):
+    """``cb.statics`` of line ``index`` as the two-point case from ``anchor`` to
+    ``fairlead`` (on the system's seabed if ``seabed``)."""
+    from .. import statics
+
+    line = system.lines[index]
     try:
         case = Case(
             fluid=system.fluid,
             cable=system.cable(line.name),
             ends=Ends(anchor=tuple(anchor), fairlead=tuple(fairlead)),
-            seabed=seabed,
+            seabed=Seabed(friction=system.seabed.friction) if seabed else None,
             statics=StaticsSettings(rtol=system.statics.line_rtol, points=101),
         )
     except (ValueError, InputError) as error:
         raise CaseError(f"lines[{index}] ({line.name!r}): {_first_line(error)}") from None
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        try:
-            result = statics(case)
-        except StaticsError as error:
-            raise type(error)(f"line {line.name!r} from {first!r} to {second!r}: {error}") from None
-    return LineState(result=result, top=second, bottom=first, warnings=tuple(caught))
+    try:
+        return statics(case)
+    except StaticsError as error:
+        first, second = names
+        raise type(error)(f"line {line.name!r} from {first!r} to {second!r}: {error}") from None
+
+
+def _end_forces(result) -> tuple[np.ndarray, np.ndarray]:
+    """The forces a solved line exerts on its bottom and top supports, N (as
+    :func:`cablebody.statics.stiffness.line_stiffness` reads them)."""
+    bottom, top = result.shape([0.0, result.line.length]).T
+    return bottom[3] * bottom[4:7], -top[3] * top[4:7]
+
+
+def _current_line_stiffness(system: System, index: int, state: LineState, levels: int):
+    """The end forces and the stiffness by differences of a line in a current
+    (:mod:`cablebody.system.current`)."""
+    from .current import difference_stiffness
+
+    case = state.result.case
+    anchor, fairlead = np.array(case.ends.anchor, float), np.array(case.ends.fairlead, float)
+    seabed = case.seabed is not None
+    names = (state.bottom, state.top)
+
+    def end_forces(bottom, top):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the nominal line's warnings are kept
+            return _end_forces(_line_statics(system, index, bottom, top, seabed, names))
+
+    name = system.lines[index].name
+    length = system.cable(name).length
+    nominal = _end_forces(state.result)
+    matrix = difference_stiffness(end_forces, anchor, fairlead, length, levels, name, nominal)
+    return LineStiffness(matrix, *nominal)
 
 
 def _first_line(error: Exception) -> str:
@@ -333,3 +410,132 @@ def _first_line(error: Exception) -> str:
 
         return format_validation_error(error)
     return str(error)
+
+
+# --------------------------------------------------------------------------- quick lines
+@dataclass(frozen=True)
+class _Uniform:
+    """What the closed-form catenary needs of a uniform line, SI."""
+
+    length: float
+    weight: float  # in the fluid, N/m
+    compliance: float  # 1/EA, 1/N
+    friction: float  # on the system's seabed
+
+
+def _uniform_record(system: System, name: str) -> _Uniform | None:
+    """The closed form's numbers for line ``name``, or None when it does not apply (a
+    composite line, attachments, a current)."""
+    return _RECORDS(system, _uniform_records).get(name)
+
+
+def _uniform_records(system: System) -> dict:
+    from ..cable import Cable
+
+    records = {}
+    if not system.fluid.is_quiescent:
+        return records
+    fluid = system.fluid
+    seabed_friction = system.seabed.friction if system.seabed is not None else 0.0
+    for line in system.lines:
+        cable = system.cable(line.name)
+        if not isinstance(cable, Cable) or cable.attachments:
+            continue
+        props = cable.properties(fluid.density, fluid.gravity)
+        records[line.name] = _Uniform(
+            length=props.length,
+            weight=props.weight_in_fluid,
+            compliance=0.0 if props.axial_stiffness is None else 1.0 / props.axial_stiffness,
+            friction=cable.friction if cable.friction is not None else seabed_friction,
+        )
+    return records
+
+
+_RECORDS = IdentityMemo(kept=16)
+
+
+def _quick_line(system: System, index: int, positions: dict, record: _Uniform):
+    """A uniform line in still water between its ends by the closed-form catenary: its
+    :class:`QuickLine` and its end stiffness, the same numbers as ``line_stiffness`` of its
+    two-point case (:mod:`cablebody.statics.stiffness`: the top block ``d(H, V)/d(X, Z)``
+    turned into the line's vertical plane, ``H / span`` across it; the anchor's block the
+    same when suspended, ``d(T_A)/d(X, Z) = (1, mu) K`` and ``T_A / span`` when grounded)."""
+    from ..statics.catenary import solve_catenary
+    from ..statics.stiffness import _local
+
+    line = system.lines[index]
+    first, second = line.ends
+    if positions[second][2] < positions[first][2]:
+        first, second = second, first
+    anchor, fairlead = positions[first], positions[second]
+    dx, dy, height = (float(v) for v in fairlead - anchor)
+    span = math.hypot(dx, dy)
+    seabed = _on_seabed(system, anchor)
+    try:
+        catenary = solve_catenary(
+            span,
+            height,
+            record.length,
+            record.weight,
+            compliance=record.compliance,
+            seabed=seabed,
+            friction=record.friction if seabed else 0.0,
+            rtol=min(system.statics.line_rtol, 1e-12),
+        )
+    except StaticsError as error:
+        raise type(error)(f"line {line.name!r} from {first!r} to {second!r}: {error}") from None
+    horizontal = catenary.horizontal_tension
+    if not horizontal > 0.0 or span == 0.0:
+        raise NotApplicableError(
+            "line stiffness: the line has no horizontal tension (vertical or slack), so "
+            "its vertical plane and transverse stiffness are not defined"
+        )
+    c, s = dx / span, dy / span
+    anchor_x, anchor_z = catenary.anchor_horizontal_tension, catenary.anchor_vertical_tension
+    force_bottom = np.array([anchor_x * c, anchor_x * s, anchor_z])
+    force_top = np.array([-horizontal * c, -horizontal * s, -catenary.fairlead_vertical_tension])
+    in_plane = catenary.stiffness()
+    top_local = _local(in_plane, horizontal / span)
+    if catenary.length_on_seabed > 0.0:
+        anchor_tension = catenary.anchor_tension
+        rates = np.array([1.0, record.friction]) if anchor_tension > 0.0 else np.zeros(2)
+        bottom_local = _local(np.vstack([rates @ in_plane, np.zeros(2)]), anchor_tension / span)
+    else:
+        bottom_local = top_local
+    turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    bottom_block = turn @ bottom_local @ turn.T
+    top_block = turn @ top_local @ turn.T
+    matrix = np.block([[bottom_block, -bottom_block], [-top_block, top_block]])
+    state = QuickLine(
+        top=second,
+        bottom=first,
+        top_tension=catenary.fairlead_tension,
+        bottom_tension=catenary.anchor_tension,
+        may_warn=_may_warn(system, record, catenary, float(anchor[2]), seabed),
+    )
+    return state, LineStiffness(matrix, force_bottom, force_top)
+
+
+def _may_warn(system: System, record: _Uniform, catenary, anchor_z: float, seabed: bool) -> bool:
+    """Whether the line's closed-form extremes come within reach of what the statics'
+    checks warn of (:mod:`cablebody.statics.checks`): above the free surface, below the
+    seabed (from an end not on it), a strain near ``LARGE_STRAIN``."""
+    from ..statics.checks import LARGE_STRAIN
+
+    points = catenary.extreme_points()
+    margin = 1e-3 * record.length
+    lowest = anchor_z + min(z for _, z, _ in points)
+    highest = anchor_z + max(z for _, z, _ in points)
+    largest = max(t for _, _, t in points)
+    return (
+        highest > system.fluid.free_surface - margin
+        or (not seabed and lowest < system.seabed_level + margin)
+        or largest * record.compliance > 0.9 * LARGE_STRAIN
+    )
+
+
+def _on_seabed(system: System, anchor: np.ndarray) -> bool:
+    """Whether a line's lower end rests on the system's seabed."""
+    if system.seabed is None:
+        return False
+    return abs(anchor[2] - system.seabed_level) <= _ON_SEABED * system.seabed.depth

@@ -25,6 +25,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError,
 from ..cable import AnyCable, Cable, CableSection
 from ..case import CaseError, _models_in, _user_location, format_validation_error
 from ..environment import Fluid
+from ..settings.frequency import FrequencySettings
 from ..units import Angle, Area, Force, Length, Mass, MomentOfInertia, Volume, registry
 from .moordyn import MoorDynExtras
 
@@ -283,6 +284,7 @@ class System(BaseModel):
     points: tuple[SystemPoint, ...] = Field(min_length=2)
     lines: tuple[SystemLine, ...] = Field(min_length=1)
     statics: SystemStaticsSettings = SystemStaticsSettings()
+    frequency: FrequencySettings | None = None
     moordyn: MoorDynExtras | None = None
 
     _cables: dict = PrivateAttr(default_factory=dict)

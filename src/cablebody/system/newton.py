@@ -16,10 +16,10 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from ..case import CaseError, format_validation_error
-from ..errors import NoEquilibriumError, NotApplicableError, StaticsError
+from ..errors import NoEquilibriumError, StaticsError
 from ..statics.checks import BelowAnchorWarning, SeabedWarning
 from ..verbs import UnknownOptionError
-from .forces import Layout, State, evaluate
+from .forces import Layout, QuickLine, State, evaluate
 from .model import System, SystemStaticsSettings
 from .result import SystemStaticsResult
 
@@ -69,17 +69,37 @@ def statics(system: System, **overrides) -> SystemStaticsResult:
     StaticsError
         When a line has no equilibrium at the starting positions.
     NotApplicableError
-        For a system in a current, or a line with no horizontal tension (vertical: its
-        plane, and so its transverse stiffness, is not defined).
+        For a line with no horizontal tension in still water (vertical: its plane, and so
+        its transverse stiffness, is not defined).
+    NumericalError
+        When the stiffness of a line in a current (by differences: docs/theory/system.md
+        section 6) cannot be found to its tolerance.
     """
     system = _with_settings(system, overrides)
-    if not system.fluid.is_quiescent:
-        raise NotApplicableError(
-            "fluid.current: the statics of a system is for still water (the end stiffness of "
-            "a line in a current needs the shooting's sensitivities, not yet available)"
-        )
     layout = Layout.of(system)
-    state = evaluate(system, layout, layout.start(system))
+    state, iterations, residual = _solve(system, layout, layout.start(system))
+    state = _checked(system, layout, state, always=True)
+    return _result(system, layout, state, iterations, residual)
+
+
+def _checked(system: System, layout: Layout, state: State, always: bool) -> State:
+    """The equilibrium's state in full (each line's ``StaticsResult``), with the lines'
+    warnings; or, unless ``always``, the state of the iterations when no quick line comes
+    near what its statics would warn of (:attr:`QuickLine.may_warn`)."""
+    lines = state.lines.values()
+    if not always and all(isinstance(line, QuickLine) and not line.may_warn for line in lines):
+        return state
+    if not state.full:
+        state = evaluate(system, layout, state.u)
+    _warn(system, state)
+    return state
+
+
+def _solve(system: System, layout: Layout, start: np.ndarray) -> tuple[State, int, float]:
+    """The Newton iteration from the coordinates ``start`` (the uniform lines solved by
+    their closed form alone: :func:`evaluate` with ``full=False``); the equilibrium's
+    state, the iterations and the largest scaled residual."""
+    state = evaluate(system, layout, start, full=False)
     settings = system.statics
     iterations = 0
     while True:
@@ -98,8 +118,7 @@ def statics(system: System, **overrides) -> SystemStaticsResult:
             )
         state = _newton_step(system, layout, state, scaled)
         iterations += 1
-    _warn(system, state)
-    return _result(system, layout, state, iterations, float(np.max(np.abs(scaled), initial=0)))
+    return state, iterations, float(np.max(np.abs(scaled), initial=0))
 
 
 class SystemSeabedWarning(SeabedWarning):
@@ -173,7 +192,7 @@ def _newton_step(system: System, layout: Layout, state: State, scaled: np.ndarra
         u = state.u.copy()
         u[free] += alpha * step
         try:
-            trial = evaluate(system, layout, u)
+            trial = evaluate(system, layout, u, full=False)
         except StaticsError:
             alpha /= 2
             continue
@@ -255,8 +274,9 @@ def offset_curve(
     """Tensions, restoring force and stiffness of ``body`` moved along a heading.
 
     The body is held at its ``position`` moved horizontally by each offset along
-    ``heading`` (rad, from +x towards +y), its angles kept; the free points find their
-    equilibrium.
+    ``heading`` (rad, from +x towards +y), its angles kept; the free points and bodies find
+    their equilibrium, each offset starting from the previous one's (from the file's first
+    guesses if that fails).
 
     Parameters
     ----------
@@ -279,13 +299,28 @@ def offset_curve(
     reference = np.asarray(system.body(body).position, float)
     forces, tensions, stiffness = [], [], []
     offsets = np.asarray(offsets, float)
+    layout, previous = None, None
     for done, offset in enumerate(offsets, start=1):
         position = reference.copy()
         position[:2] += offset * direction
-        result = statics(system.with_body_held(body, position))
-        forces.append(float(result.line_forces[body][:2] @ direction))
-        tensions.append([result.top_tension(line.name) for line in system.lines])
-        stiffness.append(result.stiffness[body])
+        held = system.with_body_held(body, position)
+        if layout is None:
+            layout = Layout.of(held)
+            at = layout.offsets[body]
+        start = layout.start(held)
+        if previous is not None:  # start from the previous offset's free points and bodies
+            start[layout.free] = previous[layout.free]
+        try:
+            state, _, _ = _solve(held, layout, start)
+        except (SystemEquilibriumError, StaticsError):
+            if previous is None:
+                raise
+            state, _, _ = _solve(held, layout, layout.start(held))  # from the file's guesses
+        state = _checked(held, layout, state, always=False)
+        previous = state.u
+        forces.append(float(state.line_force[at : at + 2] @ direction))
+        tensions.append([state.lines[line.name].top_tension for line in system.lines])
+        stiffness.append(_condensed(layout, state.line_stiffness)[at : at + 6, at : at + 6])
         if progress is not None:
             progress(done, len(offsets))
     return xr.Dataset(
