@@ -175,3 +175,29 @@ def test_property_every_answer_is_an_equilibrium(span, height, slack, current, s
     # example above); the imbalance is not monotonic in rtol there (2e-9 at 1e-10, 1.7e-10
     # at 1e-12), so it is the integration's achieved accuracy, not a solver defect.
     assert np.max(np.abs(net_force_on_cable(result))) < 3e-8 * load_scale(result)
+
+
+def test_continuation_halves_its_step_where_it_loses_the_branch():
+    """A 400 m tow cable in a 4 knot current from its towed depth up to the ship (a leg
+    of a bridle tow system): still water to the full stream in tenths loses the branch at
+    70 %; halving the step there reaches it. The answer is an equilibrium (1e-9 of the
+    load scale) that meets its ends, and the end a little nearer gives the same tension
+    within the change of geometry (the solution is continuous: 5185 N vs 5188 N)."""
+    cable = {
+        "length": 400.0,
+        "diameter": 0.0173,
+        "mass_per_length": 0.95,
+        "axial_stiffness": 1.5e7,
+        "drag": {"law": "normal-tangential", "normal": 1.5, "tangential": 0.01},
+    }
+    fluid = {"density": 1025.0, "current": {"speed": "4 knot", "heading": "180 deg"}}
+    tensions = []
+    for end in ([-334.48, 0.0, -199.4], [-334.5, 0.0, -199.4]):
+        case = cb.Case.model_validate(
+            {"fluid": fluid, "cable": cable, "ends": {"anchor": end, "fairlead": [0.0, 0.0, 0.0]}}
+        )
+        result = cb.statics(case)
+        assert np.max(np.abs(net_force_on_cable(result))) < 1e-9 * load_scale(result)
+        np.testing.assert_allclose(result.shape([0.0])[:3, 0], end, atol=1e-6)
+        tensions.append(result.top_tension)
+    assert tensions[1] == pytest.approx(tensions[0], rel=2e-3)

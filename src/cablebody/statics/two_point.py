@@ -45,6 +45,8 @@ _LARGEST_LOG_FORCE = 60.0
 #: from the previous one (10 % steps keep each start within hybr's reach).
 _CONTINUATION_START = 0.1
 _CONTINUATION_STEPS = 10
+#: The smallest step of the stream's factor the continuation takes (halving from 0.1).
+_SMALLEST_CONTINUATION_STEP = 0.1 / 64
 
 
 def solve_two_point(
@@ -176,15 +178,26 @@ def solve_two_point(
     if not ok and line.stream.at_rest:
         raise NoEquilibriumError(f"no equilibrium found for the line{_why(blocked)}")
     if not ok:
-        # Continuation: bring the stream in gradually from still water.
-        q = guess
-        for factor in np.linspace(_CONTINUATION_START, 1.0, _CONTINUATION_STEPS):
-            ok, q = solve_at(eqs_full.scaled(factor), q)
-            if not ok:
+        # Continuation: bring the stream in gradually from still water, the step halved
+        # where hybr loses the branch (down to 1/64 of the first step).
+        q, reached = guess, 0.0
+        step = (1.0 - _CONTINUATION_START) / (_CONTINUATION_STEPS - 1)
+        factor = _CONTINUATION_START
+        while True:
+            ok, trial = solve_at(eqs_full.scaled(factor), q)
+            if ok:
+                q, reached = trial, factor
+                if factor >= 1.0:
+                    break
+                factor = min(1.0, factor + step)
+                continue
+            step *= 0.5
+            if step < _SMALLEST_CONTINUATION_STEP:
                 raise NoEquilibriumError(
                     f"no equilibrium found for the line in {factor:.0%} of the stream "
                     f"(continuation from still water failed){_why(blocked)}"
                 )
+            factor = reached + step if reached > 0.0 else 0.5 * factor
     check = residual(q, eqs_full)
     if np.max(np.abs(check)) >= tolerance:
         raise StaticsError(
