@@ -133,3 +133,60 @@ def test_cb_frequency_and_the_command_give_the_towed_response(tmp_path):
     assert statistics["top_heave"].significant == pytest.approx(1.0, rel=1e-3)
     assert statistics["body_heave"].significant > 0
     assert statistics["body_tension"].significant > 0
+    # a ship that sways as well: the lateral family's responses join the sea's
+    sway = {"frequency": ["0.05 rad/s", "10 rad/s"], "sway": {"amplitude": [1, 1]}}
+    statistics = cb.frequency(sea.replace({"rao": sway})).sea.statistics
+    assert statistics["top_sway"].significant == pytest.approx(1.0, rel=1e-3)
+    assert 0 < statistics["body_sway"].significant < statistics["top_sway"].significant
+    assert statistics["top_tension"].significant == 0.0  # no tension change to first order
+
+
+def test_slow_sway_is_the_statics_in_a_cross_stream():
+    """A slow sway u of the towing point moves the ship across the stream at i omega u:
+    in its frame a cross current of -i omega u. The body's sway less the towing point's,
+    and the y force of the cable on the towing point, per unit sway velocity, equal the
+    derivatives of the 3D towed statics with a cross current (central differences,
+    h = 1e-3 U); the body neither rolls nor yaws in the limit. 1e-4: the remaining
+    O(omega) terms (seen: 2e-5 and 8e-6)."""
+    case = _towed_sphere_like()
+    response = towed_response(case, [OMEGA])
+    h = 1e-3 * case.tow.initial_speed
+    layback, force = [], []
+    for heading in ("90 deg", "270 deg"):  # +h and -h across the tow
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            moved = cb.statics(
+                case.replace({"fluid.current": {"speed": f"{h} m/s", "heading": heading}})
+            )
+        layback.append(moved.layback_y)
+        top = moved.shape([moved.line.length])[:, 0]
+        force.append(-top[3] * top[5])  # y force of the cable on the towing point
+    velocity = 1j * OMEGA
+    sway, roll, yaw = response.lateral_motion[0]
+    assert ((sway - 1) / velocity).real == pytest.approx(
+        (layback[0] - layback[1]) / (2 * h), rel=1e-4
+    )
+    assert (response.top_force_y[0] / velocity).real == pytest.approx(
+        -(force[0] - force[1]) / (2 * h), rel=1e-4
+    )
+    assert abs(roll) < 1e-6 and abs(yaw) < 1e-3
+
+
+def test_the_lateral_forced_system_is_singular_at_the_lateral_roots():
+    """The 5 x 5 lateral system with the top held is the stability's lateral one: its
+    smallest singular value at the lateral roots is below 1e-8 of its value half a root's
+    distance away."""
+    from cablebody.frequency.towed import towed_system
+    from cablebody.stability.problem import StabilityProblem
+
+    case = cb.load_case(EXAMPLES / "towed_body_stability.toml")
+    problem = StabilityProblem.from_case(case)
+    roots = np.array([r.growth_rate for r in cb.stability(case, modes=False).lateral][:6])
+    spacing = np.min(np.abs(np.diff(np.sort_complex(roots))))
+    system, _ = towed_system(
+        problem, problem.transfer(), np.concatenate([roots, roots + 0.5 * spacing]), "lateral"
+    )
+    assert system.shape[1:] == (5, 5)
+    system = system / np.abs(system).max(axis=2, keepdims=True)
+    smallest = np.linalg.svd(system, compute_uv=False)[:, -1]
+    assert np.all(smallest[: roots.size] < 1e-8 * smallest[roots.size :])

@@ -110,21 +110,22 @@ def _system_summary(result: SystemImpedance, source: str | Path) -> str:
 
 
 def _towed_summary(result: TowedResponse, source: str | Path) -> str:
-    """The towed system's transfer functions from the towing point's surge and heave."""
+    """The towed system's transfer functions from the towing point's surge, heave and
+    sway."""
     import numpy as np
 
     omega = result.omega
     lines = [
         f"{source}: towed system driven by the towing point, {omega.size} frequencies, "
         f"{omega[0]:.4g} to {omega[-1]:.4g} rad/s (amplitudes per metre of surge / heave)",
-        "  omega (rad/s)  body heave/x  body heave/z   top T/x (N/m)   top T/z (N/m)",
+        "  omega (rad/s)  body heave/x  body heave/z   top T/x (N/m)   top T/z (N/m)  body sway/y",
     ]
     shown = np.unique(np.linspace(0, omega.size - 1, min(omega.size, 8)).round().astype(int))
     for i in shown:
         lines.append(
             f"  {omega[i]:13.5g}{abs(result.body_motion[i, 1, 0]):14.5g}"
             f"{abs(result.body_motion[i, 1, 1]):14.5g}{abs(result.top_tension[i, 0]):16.5g}"
-            f"{abs(result.top_tension[i, 1]):16.5g}"
+            f"{abs(result.top_tension[i, 1]):16.5g}{abs(result.lateral_motion[i, 0]):13.5g}"
         )
     if result.sea is not None:
         lines.extend(_sea_lines(result.sea))

@@ -126,18 +126,22 @@ def _transfers(result: FrequencyResult | TowedResponse, rao: RAO | None) -> dict
             "waves: a line without a [buoy] needs the [rao] of the vessel its top end follows"
         )
     motion = rao.transfer(result.omega)  # (n, 3): surge, sway, heave
-    if np.any(motion[:, 1] != 0):
+    towed = isinstance(result, TowedResponse)
+    if np.any(motion[:, 1] != 0) and not towed:
         raise NotApplicableError(
-            "rao.sway: the frequency response is in the line's plane (surge and heave); "
-            "sway is not modelled there"
+            "rao.sway: the frequency response of a line is in its plane (surge and heave); "
+            "sway is modelled for a towed system only"
         )
     in_plane = motion[:, [0, 2]]
     out = {"top_surge": in_plane[:, 0], "top_heave": in_plane[:, 1]}
-    if isinstance(result, TowedResponse):
+    if towed:
         out["body_surge"] = np.einsum("nm,nm->n", result.body_motion[:, 0], in_plane)
         out["body_heave"] = np.einsum("nm,nm->n", result.body_motion[:, 1], in_plane)
         out["body_tension"] = np.einsum("nm,nm->n", result.body_tension, in_plane)
         out["top_tension"] = np.einsum("nm,nm->n", result.top_tension, in_plane)
+        if np.any(motion[:, 1] != 0):  # the lateral family, independent to first order
+            out["top_sway"] = motion[:, 1]
+            out["body_sway"] = result.lateral_motion[:, 0] * motion[:, 1]
     else:
         out["top_tension"] = np.einsum("nm,nm->n", result.cable.top_tension, in_plane)
     return out

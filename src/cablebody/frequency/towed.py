@@ -1,4 +1,4 @@
-r"""A towed system's response to the towing point's motion (surge and heave).
+r"""A towed system's response to the towing point's motion (surge, heave and sway).
 
 The stability analysis closes the towed body's equations ``B(lambda) q = G^T dF`` with the
 cable's response at the body while the towing point is held (DeLaurier; the
@@ -19,7 +19,9 @@ conditions are
 
     B q - G^T (F_b c + F_h d) = 0, \qquad G q - D_b c = 0, \qquad D_t d = u,
 
-seven equations in the seven unknowns, solved for ``u`` along ``x`` and along ``z``. The
+seven equations in the seven unknowns, solved for ``u`` along ``x`` and along ``z``; the
+lateral family (the body's sway, roll and yaw, the cable's lateral state) makes the same
+system of five, solved for ``u`` along ``y``. The
 transfer functions follow: the body's motion per unit top motion, the force of the cable
 on the towing point, the tension perturbations at both ends. As ``omega -> 0`` the system
 translates with the towing point (the stream is uniform), and its first-order departure
@@ -52,6 +54,10 @@ UNITS = {
     "top_force": "N/m (force of the cable on the towing point)",
     "top_tension": "N/m",
     "body_tension": "N/m",
+    "body_sway_per_y": "m/m",
+    "body_roll_per_y": "rad/m",
+    "body_yaw_per_y": "rad/m",
+    "top_force_y_per_y": "N/m (y force of the cable on the towing point)",
 }
 
 
@@ -72,6 +78,11 @@ class TowedResponse:
         The force of the cable on the towing point (x, z).
     top_tension, body_tension : ndarray, shape (n, 2), complex, N/m
         The tension perturbation at the towing point and at the body.
+    lateral_motion : ndarray, shape (n, 3), complex
+        The body's sway (m/m), roll and yaw (rad/m) per metre of the towing point's sway
+        (y); the tensions do not change with it to first order.
+    top_force_y : ndarray, shape (n,), complex, N/m
+        The y force of the cable on the towing point per metre of its sway.
     sea : SeaStateResponse or None
         With ``[waves]`` and the ship's ``[rao]``: the responses in that sea.
     """
@@ -83,6 +94,8 @@ class TowedResponse:
     top_force: np.ndarray
     top_tension: np.ndarray
     body_tension: np.ndarray
+    lateral_motion: np.ndarray | None = None
+    top_force_y: np.ndarray | None = None
     sea: SeaStateResponse | None = None
 
     def __post_init__(self):
@@ -100,6 +113,10 @@ class TowedResponse:
                     entry[f"body_{name}_per_{motion}"] = complex_json(self.body_motion[i, k, j])
                 entry[f"top_tension_per_{motion}"] = complex_json(self.top_tension[i, j])
                 entry[f"body_tension_per_{motion}"] = complex_json(self.body_tension[i, j])
+            if self.lateral_motion is not None:
+                for k, name in enumerate(("sway", "roll", "yaw")):
+                    entry[f"body_{name}_per_y"] = complex_json(self.lateral_motion[i, k])
+                entry["top_force_y_per_y"] = complex_json(self.top_force_y[i])
             entries.append(entry)
         out: dict[str, Any] = {"configuration": "towed", "units": UNITS, "frequencies": entries}
         if self.sea is not None:
@@ -112,11 +129,12 @@ class TowedResponse:
         return to_html(self)
 
     def to_dataset(self):
-        """An :class:`xarray.Dataset` over ``omega`` and ``motion`` (x, z), complex."""
+        """An :class:`xarray.Dataset` over ``omega`` and ``motion`` (x, z), complex, with
+        the responses to the towing point's sway (``*_per_y``) over ``omega``."""
         import xarray as xr
 
         motion = ["x", "z"]
-        return xr.Dataset(
+        dataset = xr.Dataset(
             {
                 "body_surge": (("omega", "motion"), self.body_motion[:, 0]),
                 "body_heave": (("omega", "motion"), self.body_motion[:, 1]),
@@ -129,6 +147,11 @@ class TowedResponse:
             coords={"omega": self.omega, "motion": motion},
             attrs={"title": "cablebody towed frequency response", "units": str(UNITS)},
         )
+        if self.lateral_motion is not None:
+            for k, name in enumerate(("sway", "roll", "yaw")):
+                dataset[f"body_{name}_per_y"] = ("omega", self.lateral_motion[:, k])
+            dataset["top_force_y_per_y"] = ("omega", self.top_force_y)
+        return dataset
 
     def plot(self, ax=None):
         """Amplitudes against frequency: the body's heave and the top tension per metre
@@ -151,40 +174,58 @@ def _rotation(angle: float) -> np.ndarray:
 
 def _fixed_end_force(response, transfer, coefficients, end: str) -> np.ndarray:
     """The force (global, N) at the *fixed* end of ``response`` for each unit coefficient,
-    with the sign convention of an end response there (force on that end's support)."""
+    with the sign convention of an end response there (force on that end's support): the
+    ``(x, z)`` force in the plane, the ``y`` force out of it."""
     tension, angle = transfer.end_frame(end)
     index = 0 if end == "bottom" else -1
     sign = 1.0 if end == "bottom" else -1.0
     k = coefficients.shape[-1]
-    out = np.empty((len(response.growth_rate), 2, k), complex)
+    out = np.empty((len(response.growth_rate), k, k), complex)
     for j in range(k):
-        state = response.states_of(coefficients[:, :, j])[:, index, :]  # (m, 4) physical
+        state = response.states_of(coefficients[:, :, j])[:, index, :]  # physical
+        if response.plane == "lateral":
+            out[:, :, j] = sign * state[:, 1:2]
+            continue
         local = np.stack([state[:, 2], tension * state[:, 3]], axis=-1)
         out[:, :, j] = sign * local @ _rotation(angle).T
     return out
 
 
-def towed_system(problem, transfer, lam: np.ndarray):
-    """The 7 x 7 matrix of the forced towed system at growth rates ``lam`` (unknowns
-    ``q, c, d``; rows: the body, the attachment, the top), and the end responses it is
-    made of. With the top held (``u = 0``) it is singular exactly at the stability
-    roots."""
-    body = problem.body.family("longitudinal")
-    at_body = transfer.end_response(lam, at="bottom", plane="in-plane")  # top held
-    at_top = transfer.end_response(lam, at="top", plane="in-plane")  # body end held
-    m, k = lam.size, 2
+def towed_system(problem, transfer, lam: np.ndarray, family: str = "longitudinal"):
+    """The matrix of the forced towed system at growth rates ``lam`` (unknowns ``q, c, d``;
+    rows: the body, the attachment, the top), and the end responses it is made of: 7 x 7
+    for the ``"longitudinal"`` family (surge, heave, pitch; the cable in its plane), 5 x 5
+    for the ``"lateral"`` one (sway, roll, yaw; the cable across it). With the top held
+    (``u = 0``) it is singular exactly at that family's stability roots."""
+    plane = "in-plane" if family == "longitudinal" else "lateral"
+    body = problem.body.family(family)
+    at_body = transfer.end_response(lam, at="bottom", plane=plane)  # top held
+    at_top = transfer.end_response(lam, at="top", plane=plane)  # body end held
+    m, k = lam.size, 2 if plane == "in-plane" else 1
     unit = np.broadcast_to(np.eye(k, dtype=complex), (m, k, k))
     held_body_force = _fixed_end_force(at_top, transfer, unit, "bottom")  # F_h
     held_top_force = _fixed_end_force(at_body, transfer, unit, "top")
-    b, g = body.matrix(lam), body.attachment  # (m, 3, 3), (2, 3)
-    system = np.zeros((m, 7, 7), complex)
+    b, g = body.matrix(lam), body.attachment  # (m, 3, 3), (k, 3)
+    c, d = slice(3, 3 + k), slice(3 + k, 3 + 2 * k)
+    system = np.zeros((m, 3 + 2 * k, 3 + 2 * k), complex)
     system[:, :3, :3] = b
-    system[:, :3, 3:5] = -np.einsum("ji,mjk->mik", g, at_body.force)
-    system[:, :3, 5:7] = -np.einsum("ji,mjk->mik", g, held_body_force)
-    system[:, 3:5, :3] = g
-    system[:, 3:5, 3:5] = -at_body.displacement
-    system[:, 5:7, 5:7] = at_top.displacement
+    system[:, :3, c] = -np.einsum("ji,mjk->mik", g, at_body.force)
+    system[:, :3, d] = -np.einsum("ji,mjk->mik", g, held_body_force)
+    system[:, c, :3] = g
+    system[:, c, c] = -at_body.displacement
+    system[:, d, d] = at_top.displacement
     return system, (at_body, at_top, held_body_force, held_top_force)
+
+
+def _solve(system: np.ndarray, k: int) -> np.ndarray:
+    """The forced system's solution for a unit top motion along each of its ``k``
+    directions, shape (m, 3 + 2k, k); rows scaled (the body's are forces, the others
+    displacements)."""
+    m, size = system.shape[0], system.shape[1]
+    rhs = np.zeros((m, size, k), complex)
+    rhs[:, size - k :, :] = np.eye(k)
+    scale = 1.0 / np.maximum(np.abs(system).max(axis=2, keepdims=True), 1e-300)
+    return np.linalg.solve(system * scale, rhs * scale)
 
 
 def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) -> TowedResponse:
@@ -210,11 +251,7 @@ def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) 
     problem = StabilityProblem.from_case(case, equilibrium)
     transfer = problem.transfer()
     system, parts = towed_system(problem, transfer, 1j * omega)
-    rhs = np.zeros((omega.size, 7, 2), complex)
-    rhs[:, 5:7, :] = np.eye(2)
-    # row scaling: the body's rows are forces, the others displacements
-    scale = 1.0 / np.maximum(np.abs(system).max(axis=2, keepdims=True), 1e-300)
-    solution = np.linalg.solve(system * scale, rhs * scale)
+    solution = _solve(system, 2)
     at_body, at_top, held_body_force, held_top_force = parts
     q, c, d = solution[:, :3], solution[:, 3:5], solution[:, 5:7]
     top_force = held_top_force @ c + at_top.force @ d
@@ -223,6 +260,9 @@ def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) 
     _, bottom_angle = transfer.end_frame("bottom")
     top_tangent = np.array([np.cos(top_angle), np.sin(top_angle)])
     bottom_tangent = np.array([np.cos(bottom_angle), np.sin(bottom_angle)])
+    side, (_, side_top, _, side_held_top) = towed_system(problem, transfer, 1j * omega, "lateral")
+    lateral = _solve(side, 1)
+    side_top_force = side_held_top @ lateral[:, 3:4] + side_top.force @ lateral[:, 4:5]
     return TowedResponse(
         case=case,
         equilibrium=problem.equilibrium,
@@ -231,4 +271,6 @@ def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) 
         top_force=top_force,
         top_tension=-np.einsum("a,mab->mb", top_tangent, top_force),
         body_tension=np.einsum("a,mab->mb", bottom_tangent, body_force),
+        lateral_motion=lateral[:, :3, 0],
+        top_force_y=side_top_force[:, 0, 0],
     )
