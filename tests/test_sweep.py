@@ -498,36 +498,52 @@ def test_example_sweep_files_are_valid(example):
 
 def test_ctrl_c_on_the_command_line_then_resume(tmp_path):
     """A real SIGINT to ``cablebody sweep``: exit 130, the points done kept, --resume
-    computes the rest (the records already there are not rewritten)."""
+    computes the rest (the records already there are not rewritten). The signal goes as
+    soon as the first record appears; should the whole sweep have finished before this
+    process got the CPU back (a loaded machine), it is tried again four times longer."""
     import signal
     import subprocess
     import sys
     import time
 
-    path = tmp_path / "map.toml"
-    lengths = ", ".join(str(0.3 + 0.005 * k) for k in range(40))
-    path.write_text(
-        f'case = "{KITE}"\nanalysis = "stability"\nexecutor = "serial"\n'
-        'outputs = ["real_lateral"]\n'
-        f'[parameters]\n"cable.length" = [{lengths}]\n"fluid.current" = [8.0, 10.0, 12.0]\n'
-    )
-    points = tmp_path / "map.points" / "points"
     script = Path(sys.executable).parent / "cablebody"  # the console script
-    command = [str(script), "sweep", str(path), "--json"]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    while process.poll() is None and not (points.is_dir() and any(points.glob("*.json"))):
-        time.sleep(0.05)
-    process.send_signal(signal.SIGINT)
-    _, err = process.communicate()
+    for count in (40, 160):
+        folder = tmp_path / str(count)
+        folder.mkdir()
+        path = folder / "map.toml"
+        lengths = ", ".join(str(0.3 + 0.005 * 40 * k / count) for k in range(count))
+        path.write_text(
+            f'case = "{KITE}"\nanalysis = "stability"\nexecutor = "serial"\n'
+            'outputs = ["real_lateral"]\n'
+            f'[parameters]\n"cable.length" = [{lengths}]\n"fluid.current" = [8.0, 10.0, 12.0]\n'
+        )
+        points = folder / "map.points" / "points"
+        command = [str(script), "sweep", str(path), "--json"]
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+        while process.poll() is None and not (points.is_dir() and any(points.glob("*.json"))):
+            time.sleep(0.05)
+        if process.poll() is not None:  # finished before the signal could be sent
+            process.communicate()
+            continue
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate()
+        if process.returncode == 0:  # the signal came after the last point
+            continue
+        break
+    else:
+        pytest.fail("every sweep finished before the signal reached it")
+    total = 3 * count
     assert process.returncode == 130, err
     assert "--resume" in err
     kept = {p.name: p.stat().st_mtime_ns for p in points.glob("*.json")}
-    assert 0 < len(kept) < 120
+    assert 0 < len(kept) < total
     resumed = subprocess.run(
         [*command, "--resume", "--keep-checkpoint"], capture_output=True, text=True
     )
     assert resumed.returncode == 0, resumed.stderr
-    assert len(list(points.glob("*.json"))) == 120
+    assert len(list(points.glob("*.json"))) == total
     for name, mtime in kept.items():
         assert (points / name).stat().st_mtime_ns == mtime
 
