@@ -190,3 +190,84 @@ def test_the_lateral_forced_system_is_singular_at_the_lateral_roots():
     system = system / np.abs(system).max(axis=2, keepdims=True)
     smallest = np.linalg.svd(system, compute_uv=False)[:, -1]
     assert np.all(smallest[: roots.size] < 1e-8 * smallest[roots.size :])
+
+
+# --------------------------------------------------------------------------- a point body
+POINT_OMEGA = 1e-5  # rad/s: the point body's system has long time constants (O(omega) ~ 1e-5)
+
+
+def _point_body():
+    """examples/towed_body.toml: a body without rigid-body data (a point with its mass,
+    drag coefficient and buoyancy) on 400 m of cable; the exact (Magnus) transfer."""
+    return cb.load_case(EXAMPLES / "towed_body.toml").replace({"stability.method": "magnus"})
+
+
+def test_a_point_body_slow_surge_and_sway_are_the_statics():
+    """Without rigid-body data the body moves as a point (``point_body``). A slow surge is
+    the statics at the changed tow speed (both tensions, depth, trail) and a slow sway the
+    3D statics in a cross stream (lateral lag, y pull), each per unit velocity, within
+    1e-4 (seen: 1e-5; the departure is O(omega))."""
+    case = _point_body()
+    response = towed_response(case, [POINT_OMEGA])
+    speed = case.tow.initial_speed
+    h = 1e-3 * speed
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        up, down = (cb.statics(case.replace({"tow.speed": speed + s * h})) for s in (1, -1))
+        across = [
+            cb.statics(case.replace({"fluid.current": {"speed": f"{h} m/s", "heading": a}}))
+            for a in ("90 deg", "270 deg")
+        ]
+
+    def rate(key):
+        return (up.summary()[key] - down.summary()[key]) / (2 * h)
+
+    velocity = 1j * POINT_OMEGA
+    pairs = [
+        (response.top_tension[0, 0] / velocity, rate("top_tension")),
+        (response.body_tension[0, 0] / velocity, rate("bottom_tension")),
+        (response.body_motion[0, 1, 0] / velocity, -rate("depth")),
+        ((response.body_motion[0, 0, 0] - 1) / velocity, -rate("layback")),
+        (
+            (response.lateral_motion[0, 0] - 1) / velocity,
+            (across[0].layback_y - across[1].layback_y) / (2 * h),
+        ),
+    ]
+    tops = [r.shape([r.line.length])[:, 0] for r in across]
+    force = [-top[3] * top[5] for top in tops]
+    pairs.append((response.top_force_y[0] / velocity, -(force[0] - force[1]) / (2 * h)))
+    for ours, statics in pairs:
+        assert ours.real == pytest.approx(statics, rel=1e-4)
+    assert np.all(response.body_motion[0, 2] == 0) and np.all(response.lateral_motion[0, 1:] == 0)
+
+
+@pytest.mark.parametrize(("motion", "column"), [("heave", 1), ("surge", 0)])
+def test_a_point_body_tow_in_heave_and_surge_is_the_time_domain(motion, column):
+    """The towing point heaving or surging 5 cm at 0.5 rad/s: the lumped time domain's
+    steady top tension (40 elements, the last four periods of ten) against the towed
+    frequency response, 1 % in amplitude and 2 deg in phase, the issue's tolerances
+    (seen: 0.2 % and 0.06 deg; the drag is linear about the 2 m/s tow at 2.5 cm/s)."""
+    import math
+
+    from cablebody.transient.lumped import simulate
+    from cablebody.transient.lumped.result import harmonic_amplitude
+
+    omega, amplitude = 0.5, 0.05
+    period = 2 * math.pi / omega
+    case = _point_body()
+    expected = towed_response(case, [omega]).top_tension[0, column] * amplitude
+    moved = case.replace(
+        {
+            "motion": {
+                motion: {"amplitude": f"{amplitude} m", "period": f"{period} s"},
+                "ramp": f"{2 * period} s",
+            }
+        }
+    )
+    result = simulate(moved, 10 * period, elements=40, rtol=1e-5, max_step=period / 50)
+    tension = np.linalg.norm(result.top_force, axis=1)
+    after = result.time >= 6 * period
+    measured = harmonic_amplitude(result.time[after], tension[after], omega)
+    ratio = measured / expected
+    assert abs(abs(ratio) - 1) < 0.01
+    assert abs(math.degrees(np.angle(ratio))) < 2.0

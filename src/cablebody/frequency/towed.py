@@ -44,7 +44,7 @@ if TYPE_CHECKING:
     from ..statics.result import StaticsResult
     from .sea import SeaStateResponse
 
-__all__ = ["TowedResponse", "towed_response", "towed_system"]
+__all__ = ["TowedResponse", "point_body", "towed_response", "towed_system"]
 
 
 #: Units of the transfer functions (per metre of the towing point's motion).
@@ -228,27 +228,108 @@ def _solve(system: np.ndarray, k: int) -> np.ndarray:
     return np.linalg.solve(system * scale, rhs * scale)
 
 
+def point_body(result: StaticsResult):
+    r"""The linearised equations of a towed body without rigid-body data: a point at the
+    cable's end with its mass and added mass, and its fluid force linearised about the
+    relative stream (a :class:`~cablebody.stability.body.BodyEquations` whose rotations
+    are held at zero).
+
+    The force is the time domain's law (:func:`cablebody.transient.lumped.loads.body_force`):
+    the body's drag ``D(|U|)`` along the relative velocity ``U`` and its lift, buoyancy and
+    weight ``V(|U|)`` vertical, at the speed ``|U|`` (:meth:`Body.force`). With ``U = W -
+    d'``, ``dF = -J lambda q`` where
+
+    .. math::
+
+        J = \frac{\partial F}{\partial U} = D' e e^T + \frac{D}{|U|}(I - e e^T) + V' \hat z e^T ,
+
+    ``e`` the stream's direction, ``D'`` and ``V'`` by central differences in speed (1e-6 of
+    it). So ``(M lambda^2 + J lambda) q = dF_cable``, ``M`` the mass plus the added mass.
+
+    Raises
+    ------
+    StabilityInputError
+        Without a body, a body without mass, or a body at rest in the fluid.
+    """
+    import math
+
+    from ..stability.body import BodyEquations, body_end
+    from ..stability.errors import StabilityInputError
+
+    line = result.line
+    end = body_end(result)
+    body = line.end_body
+    if body is None:
+        raise StabilityInputError("a towed frequency response needs the [body] at the end")
+    density, gravity = line.density, line.gravity
+    mass = body.weight_in_air(gravity) / gravity
+    if not mass > 0:
+        raise StabilityInputError("body: the towed frequency response needs its mass")
+    s_end = line.length if end == "top" else 0.0
+    _, z_end, tension, angle = result.at(s_end)[:, 0]
+    stream = float(line.stream.along_x(z_end))
+    speed = abs(stream)
+    if not speed > 0:
+        raise StabilityInputError("body: at rest in the fluid, it has no linearised drag")
+    step = 1e-6 * speed
+    up, down = (np.array(body.force(density, gravity, speed + h)) for h in (step, -step))
+    drag, _ = body.force(density, gravity, speed)
+    d_drag, d_vertical = (up - down) / (2 * step)
+    e = np.array([math.copysign(1.0, stream), 0.0, 0.0])
+    jacobian = d_drag * np.outer(e, e) + drag / speed * (np.eye(3) - np.outer(e, e))
+    jacobian += d_vertical * np.outer([0.0, 0.0, 1.0], e)
+    added = body.added_mass or 0.0
+    coefficients = np.zeros((3, 6, 6))
+    coefficients[0, 3:, 3:] = np.eye(3)  # the rotations: held
+    coefficients[1, :3, :3] = jacobian
+    coefficients[2, :3, :3] = (mass + added) * np.eye(3)
+    attachment = np.hstack([np.eye(3), np.zeros((3, 3))])
+    tangent = np.array([math.cos(angle), 0.0, math.sin(angle)])
+    cable_force = (-tension if end == "top" else tension) * tangent
+    return BodyEquations(
+        coefficients=coefficients,
+        attachment_map=attachment,
+        end=end,
+        tension=float(tension),
+        tangent=tangent,
+        stream=stream,
+        span=None,
+        mass=mass + added,
+        cable_force=cable_force,
+        attachment_offset=np.zeros(3),
+    )
+
+
 def towed_response(case: Case, omega, equilibrium: StaticsResult | None = None) -> TowedResponse:
     """The towed system's transfer functions from the towing point's surge and heave.
 
     Parameters
     ----------
     case : Case
-        A towed case whose ``[body]`` has rigid-body data (as the stability analysis
-        needs); its ``[stability]`` settings choose the cable's transfer.
+        A towed case: a ``[body]`` with rigid-body data (as the stability analysis needs)
+        moves in six coordinates; one without moves as a point (:func:`point_body`). Its
+        ``[stability]`` settings choose the cable's transfer.
     omega : array_like, rad/s
     equilibrium : StaticsResult, optional
 
     Raises
     ------
     StabilityInputError
-        Without the body's rigid-body data, or a line the linearised cable does not
-        model.
+        A line the linearised cable does not model, or a point body without mass or at
+        rest in the fluid (:func:`point_body`).
     """
+    from ..line import line_of
     from ..stability.problem import StabilityProblem
 
     omega = np.atleast_1d(np.asarray(omega, float))
-    problem = StabilityProblem.from_case(case, equilibrium)
+    body = line_of(case).end_body
+    if body is not None and body.rigid is None:  # a point body: its translations only
+        from ..statics import statics
+
+        equilibrium = equilibrium if equilibrium is not None else statics(case)
+        problem = StabilityProblem(case, equilibrium, point_body(equilibrium), case.stability)
+    else:
+        problem = StabilityProblem.from_case(case, equilibrium)
     transfer = problem.transfer()
     system, parts = towed_system(problem, transfer, 1j * omega)
     solution = _solve(system, 2)
