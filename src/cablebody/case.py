@@ -529,8 +529,8 @@ def load_case(path: str | Path) -> Case | System:
 
     A ``path`` that is no file but a bare name of one of the example cases
     (``cablebody examples --list``) reads that example. A file with ``[[lines]]`` or
-    ``[[points]]``, or a MoorDyn input file (``.dat``, ``.txt``), is a system of several
-    lines: a :class:`cablebody.system.System`.
+    ``[[points]]``, a MoorDyn input file (``.dat``, ``.txt``) or a MoorPy YAML file
+    (``.yaml``, ``.yml``), is a system of several lines: a :class:`cablebody.system.System`.
 
     Raises
     ------
@@ -552,6 +552,10 @@ def load_case(path: str | Path) -> Case | System:
         from .system.moordyn import read_moordyn
 
         return read_moordyn(path, text)
+    if path.suffix.lower() in (".yaml", ".yml"):  # a MoorPy YAML file: a system
+        from .system.moorpy_yaml import read_moorpy_yaml
+
+        return read_moorpy_yaml(path, text)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:

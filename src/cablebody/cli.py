@@ -32,6 +32,7 @@ COMMANDS: dict[str, str] = {
     "transient": "transient",
     "sweep": "sweep",
     "sensitivity": "sensitivity",
+    "import": "import_",
     "demo": "demo",
     "examples": "examples",
 }

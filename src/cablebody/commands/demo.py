@@ -35,6 +35,7 @@ from .common import EXIT_ANALYSIS_FAILED, EXIT_BAD_INPUT, fail, writing
 from .frequency_demo import frequency_section
 from .line_demo import line_section
 from .stability_demo import stability_section
+from .system_demo import system_section
 from .transient_demo import transient_section
 
 __all__ = [
@@ -194,6 +195,7 @@ SECTIONS: list[Section] = [
     stability_section,
     frequency_section,
     transient_section,
+    system_section,
 ]
 
 
@@ -234,7 +236,7 @@ def collect_report(results: Sequence[SectionResult], names: Sequence[str]) -> Re
             f"cablebody {cablebody_version()}, embedded cases: {', '.join(names)}. "
             "SI units throughout (published values in other units are converted, their "
             "own units beside them); the numbers are also in summary.json.",
-            *(result.markdown for result in results),
+            *(result.markdown for result in results if result.markdown),
         ]
     )
     return Report(summary, markdown, tuple(results))

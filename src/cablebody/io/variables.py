@@ -220,6 +220,16 @@ SUMMARY_UNITS = MappingProxyType(
         "statics_final_top_angle": "rad",
         "vaz_patel_final_top_tension": "N",
         "vaz_patel_final_angle": "rad",
+        # systems (the demo's system section)
+        "body_offset": "m",
+        "body_rotation": "rad",
+        "mooring_stiffness": "N/m, N/rad, N m/m, N m/rad (by dof pair)",
+        "offsets": "m",
+        "restoring_force": "N",
+        "surge_stiffness": "N/m",
+        "impedance_real": "N/m, N m/rad (diagonal: x, y, z, roll, pitch, yaw)",
+        "impedance_imag": "N/m, N m/rad (diagonal: x, y, z, roll, pitch, yaw)",
+        "iterations": "1",
     }
 )
 

@@ -29,9 +29,11 @@ from .model import (
     system_from_dict,
 )
 from .moordyn import MoorDynExtras, read_moordyn, to_moordyn, write_moordyn
+from .moorpy_yaml import read_moorpy_yaml
 from .newton import SystemEquilibriumError, SystemSeabedWarning, offset_curve, statics
 from .plot import plot_offset_curve, plot_plan
 from .result import SystemStaticsResult
+from .toml_writer import to_toml, write_toml
 
 __all__ = [
     "LineType",
@@ -53,8 +55,11 @@ __all__ = [
     "plot_offset_curve",
     "plot_plan",
     "read_moordyn",
+    "read_moorpy_yaml",
     "statics",
     "system_from_dict",
     "to_moordyn",
+    "to_toml",
     "write_moordyn",
+    "write_toml",
 ]

@@ -172,7 +172,32 @@ def read_moordyn(path: str | Path, text: str | None = None):
             text = Path(path).read_text(encoding="utf-8")
         except OSError as error:
             raise CaseError(f"{source}: cannot read the MoorDyn file ({error.strerror})") from None
-    return system_from_dict(_system_data(text, source), source=source)
+    data = _system_data(text, source)
+    try:
+        return system_from_dict(data)
+    except CaseError as error:
+        raise CaseError(_at_row(str(error), text, source)) from None
+
+
+#: The system's groups -> the MoorDyn table each entry is a row of, and its columns.
+_GROUPS = {
+    "line_types": ("line types", 10),
+    "bodies": ("bodies", 14),
+    "points": ("points", 9),
+    "lines": ("lines", 7),
+}
+
+
+def _at_row(message: str, text: str, source: str) -> str:
+    """A system's validation message with the file and the line of the row it is about
+    (``lines[0].ends: ...`` is the first row of the LINES table)."""
+    match = re.match(r"^(line_types|bodies|points|lines)\[(\d+)\]", message)
+    if match is not None:
+        table, columns = _GROUPS[match[1]]
+        rows = _table(_sections(text, source)[1], table, columns, source)
+        if int(match[2]) < len(rows):
+            return f"{source}, line {rows[int(match[2])][0]}: {message}"
+    return f"{source}: {message}"
 
 
 def _system_data(text: str, source: str) -> dict:
@@ -224,10 +249,9 @@ def _system_data(text: str, source: str) -> dict:
         }
         if mass > 0:
             body["mass"] = mass
-        if kind == "free":
-            body["inertia"] = _vector(values[8], source, number, "I", axis_z=False)
-        elif any(_vector(values[8], source, number, "I", axis_z=False)):
-            body["inertia"] = _vector(values[8], source, number, "I", axis_z=False)
+        inertia = _vector(values[8], source, number, "I", axis_z=False)
+        if any(inertia):  # a free body's zero inertia is none: refused by the system
+            body["inertia"] = inertia
         bodies.append(body)
         extras["bodies"][name] = (word, values[10], values[11])
     points = []
