@@ -109,6 +109,11 @@ BAD = {
         "bodies[0].waterplane_aera: unknown field (did you mean 'waterplane_area'?)",
     ),
     "duplicate_name": (('name = "line2"', 'name = "line1"'), "lines[1].name: 'line1' is also"),
+    # a point named as a body would share its place in the coordinates
+    "point_named_as_body": (
+        ('name = "fairlead1"', 'name = "spar"'),
+        "points[0].name: 'spar' is also a body's name",
+    ),
 }
 
 

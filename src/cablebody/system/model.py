@@ -295,6 +295,11 @@ class System(BaseModel):
             _unique(group, getattr(self, group))
         bodies = {body.name for body in self.bodies}
         for index, point in enumerate(self.points):
+            if point.name in bodies:  # bodies and free points share one coordinate table
+                raise ValueError(
+                    f"points[{index}].name: {point.name!r} is also a body's name; give the "
+                    "point a name of its own"
+                )
             if point.body is not None and point.body not in bodies:
                 raise ValueError(
                     f"points[{index}].body: no body named {point.body!r} (bodies: {_names(bodies)})"
