@@ -32,10 +32,12 @@ from .moordyn import MoorDynExtras, read_moordyn, to_moordyn, write_moordyn
 from .moorpy_yaml import read_moorpy_yaml
 from .newton import SystemEquilibriumError, SystemSeabedWarning, offset_curve, statics
 from .plot import plot_offset_curve, plot_plan
+from .response import BodyResponse, body_response
 from .result import SystemStaticsResult
 from .toml_writer import to_toml, write_toml
 
 __all__ = [
+    "BodyResponse",
     "LineType",
     "MoorDynExtras",
     "System",
@@ -48,6 +50,7 @@ __all__ = [
     "SystemSeabedWarning",
     "SystemStaticsResult",
     "SystemStaticsSettings",
+    "body_response",
     "line_dynamic_stiffness",
     "load_system",
     "mooring_impedance",
