@@ -14,6 +14,17 @@ codes start from their own exact steady tow. What is measured, in one run:
 4. the two codes' histories against each other at a few times;
 5. the cost of one right-hand side of cablebody's model for n = 8 to 1024 elements.
 
+Then (issue 11's "chain catenary with heave" and "snap"), with the MoorDyn driver shared
+with ``tests/test_transient_moordyn.py`` (``moordyn_drive.py``):
+
+6. the chain catenary of ``examples/chain_catenary.toml`` (EA 4.9e8 N, the real chain's)
+   under a 1 m fairlead heave at 12 s, 600 s: the converged reference (cablebody's lumped
+   engine at 80 and 160 elements, rtol 1e-7, Richardson), MoorDyn's convergence on it
+   over the whole 600 s, and the wall time at equal accuracy of the two codes (the error
+   the largest difference of the top-tension history after the first two periods, over
+   the tension's swing), MoorDyn at its largest stable step;
+7. the snap of the slack tether: both codes' peak tension against their resolution.
+
 MoorDyn needs an axial stiffness; its largest stable step is about segment length /
 sqrt(EA/m) (shared/PEERS.md), so a softer line runs faster. EA = 1e6 N (0.5 % strain) is
 the softest that keeps its history within 1 % of the inextensible reference; 1e8 N is
@@ -23,7 +34,8 @@ ship's velocity at every node); its top tension is the force it returns for the 
 towing point, which in the steady tow equals L w' sin(theta) to 1e-5. The ship moves in
 steps of 0.25 s (position exact at each step, the mean velocity within it).
 
-Run: ``.venv/bin/python benchmarks/bench_transient_moordyn.py`` (about two minutes).
+Run: ``.venv/bin/python benchmarks/bench_transient_moordyn.py [ha] [chain] [snap]`` (all
+three by default; about two, fifteen and one minutes).
 """
 
 from __future__ import annotations
@@ -60,8 +72,15 @@ CASE = cb.Case.model_validate(
             "mass_per_length": MASS,
             "drag": {"law": "normal-tangential", "normal": NORMAL_DRAG},
         },
-        "tow": {"speed": {"profile": "linear", "initial": V0, "final": VF, "start": START,
-                          "duration": DURATION}},
+        "tow": {
+            "speed": {
+                "profile": "linear",
+                "initial": V0,
+                "final": VF,
+                "start": START,
+                "duration": DURATION,
+            }
+        },
         "simulation": {"end_time": END, "output_interval": OUTPUT, "progress": False},
     }
 )
@@ -133,8 +152,12 @@ def quiet_stdout():
 
 def critical_angle(speed: float) -> float:
     return brentq(
-        lambda p: 0.5 * DENSITY * NORMAL_DRAG * DIAMETER * (speed * math.sin(p)) ** 2
-        - WEIGHT * math.cos(p), 1e-6, math.pi / 2,
+        lambda p: (
+            0.5 * DENSITY * NORMAL_DRAG * DIAMETER * (speed * math.sin(p)) ** 2
+            - WEIGHT * math.cos(p)
+        ),
+        1e-6,
+        math.pi / 2,
     )
 
 
@@ -147,7 +170,9 @@ def steady_nodes(segments: int, stiffness: float) -> np.ndarray:
     tension = WEIGHT * math.sin(phi) * length * (np.arange(segments) + 0.5)
     stretched = length * (1 + tension / stiffness)
     above = np.cumsum(stretched[::-1])[::-1]
-    return np.vstack([-above[:, None] * tangent[None, :], np.zeros((1, 3))])
+    # + 0.0: the products give y = -0.0, and MoorDyn's every step ran about 9 times slower
+    # from such a state (shared/reviews/performance-2026-12.md; subnormals, likely)
+    return np.vstack([-above[:, None] * tangent[None, :], np.zeros((1, 3))]) + 0.0
 
 
 def moordyn_history(segments: int, stiffness: float, step_factor: float, outer=0.25):
@@ -159,14 +184,27 @@ def moordyn_history(segments: int, stiffness: float, step_factor: float, outer=0
     nodes = steady_nodes(segments, stiffness)
     folder = Path(tempfile.mkdtemp())
     path = folder / "lines.txt"
-    path.write_text(MOORDYN_INPUT.format(
-        d=DIAMETER, m=MASS, ea=stiffness, cd=NORMAL_DRAG, xb=nodes[0, 0], zb=nodes[0, 2],
-        length=LENGTH, segments=segments, dt=dt, g=GRAVITY, rho=DENSITY))
+    path.write_text(
+        MOORDYN_INPUT.format(
+            d=DIAMETER,
+            m=MASS,
+            ea=stiffness,
+            cd=NORMAL_DRAG,
+            xb=nodes[0, 0],
+            zb=nodes[0, 2],
+            length=LENGTH,
+            segments=segments,
+            dt=dt,
+            g=GRAVITY,
+            rho=DENSITY,
+        )
+    )
     times = np.arange(0.0, END + outer / 2, outer)
     ship = PROFILE.distance(times)
     history = np.full(times.size, np.nan)
     with quiet_stdout():
         system = moordyn.Create(str(path))
+        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
         moordyn.Init_NoIC(system, [0.0, 0.0, 0.0], [V0, 0.0, 0.0])
         # Patch the serialised state: a count (1) and size (6) then the free point's
         # position and velocity, a count (n - 1) and size (6) then each inner node's
@@ -178,15 +216,16 @@ def moordyn_history(segments: int, stiffness: float, step_factor: float, outer=0
         velocity = np.array([V0, 0.0, 0.0])
         state[13:19] = np.concatenate([nodes[0], velocity])
         for k in range(1, segments):
-            state[21 + 6 * (k - 1): 27 + 6 * (k - 1)] = np.concatenate([nodes[k], velocity])
+            state[21 + 6 * (k - 1) : 27 + 6 * (k - 1)] = np.concatenate([nodes[k], velocity])
         raw[: state.size * 8] = state.tobytes()
         moordyn.Deserialize(system, bytes(raw))
         started = time.perf_counter()
         try:
             for k in range(times.size - 1):
                 mean_speed = (ship[k + 1] - ship[k]) / outer
-                force = moordyn.Step(system, [ship[k], 0.0, 0.0], [mean_speed, 0.0, 0.0],
-                                     times[k], outer)
+                force = moordyn.Step(
+                    system, [ship[k], 0.0, 0.0], [mean_speed, 0.0, 0.0], times[k], outer
+                )
                 history[k + 1] = math.hypot(force[0], force[2])
         except RuntimeError:
             history[:] = np.nan
@@ -205,10 +244,22 @@ def main() -> None:
     import moordyn  # noqa: F401 - fail early if the peer code is missing
 
     print(f"cablebody {cb.__version__}, moordyn {version('moordyn')}, numpy {np.__version__}")
+    sections = set(sys.argv[1:]) or {"ha", "chain", "snap"}
+    if "ha" in sections:
+        manoeuvre()
+    if "chain" in sections:
+        chain_heave()
+    if "snap" in sections:
+        snap_peaks()
+
+
+def manoeuvre() -> None:
     started = time.perf_counter()
     reference, spread = reference_history()
-    print(f"reference: Richardson of 32 and 64 elements, Radau rtol 1e-9 "
-          f"({time.perf_counter() - started:.1f} s; 32 vs 64 differ by {spread:.2e})")
+    print(
+        f"reference: Richardson of 32 and 64 elements, Radau rtol 1e-9 "
+        f"({time.perf_counter() - started:.1f} s; 32 vs 64 differ by {spread:.2e})"
+    )
 
     def error(history):
         return float(np.max(np.abs(history / reference - 1)))
@@ -218,23 +269,31 @@ def main() -> None:
     print("| elements | method | rtol | wall (s) | RHS evaluations | max error |")
     print("| ---: | --- | ---: | ---: | ---: | ---: |")
     settings = [(n, "auto", rtol) for n in (4, 6, 10, 20) for rtol in (1e-2, 1e-3, 1e-5)]
-    settings += [(6, "LSODA", 1e-3), (10, "LSODA", 1e-5), (6, "RK45", 1e-3),
-                 (10, "RK45", 1e-5), (6, "DOP853", 1e-5)]
+    settings += [
+        (6, "LSODA", 1e-3),
+        (10, "LSODA", 1e-5),
+        (6, "RK45", 1e-3),
+        (10, "RK45", 1e-5),
+        (6, "DOP853", 1e-5),
+    ]
     for elements, method, rtol in settings:
-        wall, run = best_of(3 if method in ("auto", "LSODA") else 1,
-                            lambda e=elements, m=method, r=rtol: transient(
-                                CASE, elements=e, rtol=r, method=m))
+        wall, run = best_of(
+            3 if method in ("auto", "LSODA") else 1,
+            lambda e=elements, m=method, r=rtol: transient(CASE, elements=e, rtol=r, method=m),
+        )
         err = error(run.top_tension)
         rows.append(("cablebody", f"{elements} elements, {run.method}, rtol {rtol:g}", wall, err))
-        print(f"| {elements} | {run.method} | {rtol:g} | {wall:.3f} | "
-              f"{run.evaluations['nfev']} | {err:.2e} |", flush=True)
+        print(
+            f"| {elements} | {run.method} | {rtol:g} | {wall:.3f} | "
+            f"{run.evaluations['nfev']} | {err:.2e} |",
+            flush=True,
+        )
 
     print("\nMoorDyn (RK2, BA = -1, largest stable step)")
     print("| segments | EA (N) | dtM (s) | wall (s) | max error |")
     print("| ---: | ---: | ---: | ---: | ---: |")
     histories = {}
-    for segments, stiffness in ((5, 1e6), (10, 1e6), (20, 1e6), (10, 1e7), (10, 1e8),
-                                (20, 1e8)):
+    for segments, stiffness in ((5, 1e6), (10, 1e6), (20, 1e6), (10, 1e7), (10, 1e8), (20, 1e8)):
         for factor in (1.4, 1.2, 1.0, 0.8):
             history, wall, dt = moordyn_history(segments, stiffness, factor)
             if np.all(np.isfinite(history)):
@@ -242,8 +301,7 @@ def main() -> None:
         err = error(history)
         histories[(segments, stiffness)] = history
         rows.append(("MoorDyn", f"{segments} segments, EA {stiffness:.0e} N", wall, err))
-        print(f"| {segments} | {stiffness:.0e} | {dt:.3g} | {wall:.2f} | {err:.2e} |",
-              flush=True)
+        print(f"| {segments} | {stiffness:.0e} | {dt:.3g} | {wall:.2f} | {err:.2e} |", flush=True)
 
     within = [row for row in rows if row[3] < 0.01]
     for code in ("cablebody", "MoorDyn"):
@@ -262,10 +320,14 @@ def main() -> None:
     for t in (0, 60, 120, 180, 240, 300, 400, 600, 900, 1200):
         i = int(np.argmin(np.abs(grid - t)))
         print(f"| {t} | {reference[i]:.1f} | {ours10[i]:.1f} | {theirs10[i]:.1f} |")
-    print(f"largest difference cablebody 10 vs MoorDyn 10 (EA 1e8): "
-          f"{np.max(np.abs(ours10 / theirs10 - 1)):.2e}")
-    print(f"largest difference cablebody 20 vs MoorDyn 20 (EA 1e8): "
-          f"{np.max(np.abs(cablebody_history(20, 1e-6) / histories[(20, 1e8)] - 1)):.2e}")
+    print(
+        f"largest difference cablebody 10 vs MoorDyn 10 (EA 1e8): "
+        f"{np.max(np.abs(ours10 / theirs10 - 1)):.2e}"
+    )
+    print(
+        f"largest difference cablebody 20 vs MoorDyn 20 (EA 1e8): "
+        f"{np.max(np.abs(cablebody_history(20, 1e-6) / histories[(20, 1e8)] - 1)):.2e}"
+    )
 
     print("\ncost of one right-hand side (best of 5 x 200 calls)")
     print("| elements | us per call | us per element |")
@@ -276,6 +338,271 @@ def main() -> None:
         calls = 200
         wall, _ = best_of(5, lambda m=model, y=state, c=calls: [m.rhs(100.0, y) for _ in range(c)])
         print(f"| {n} | {1e6 * wall / calls:.1f} | {1e6 * wall / calls / n:.2f} |")
+
+
+# ---------------------------------------------------------------------------- the chain
+CHAIN_PERIOD, CHAIN_END = 12.0, 600.0
+CHAIN_INTERVAL = 0.5
+
+
+def chain_system():
+    """The heaving chain of tests/test_transient_moordyn.py, for both codes."""
+    sys.path.insert(0, str(Path(__file__).parent))
+    from moordyn_drive import MoorDynLine
+
+    from cablebody.transient.lumped import HarmonicMotion
+
+    case = cb.load_case(Path(__file__).parent.parent / "examples" / "chain_catenary.toml")
+    case = case.replace(
+        {
+            "fluid.gravity": GRAVITY,
+            "cable.drag": {"law": "normal-tangential", "normal": 2.4, "tangential": 0.4},
+        }
+    )
+    line = MoorDynLine(
+        length=428.0,
+        diameter=0.137,
+        mass_per_length=115.0,
+        axial_stiffness=4.9e8,
+        anchor=(-400.0, 0.0, -150.0),
+        fairlead=(0.0, 0.0, -10.0),
+        depth=1000.0,
+        normal_drag=2.4,
+        tangential_drag=0.4,
+        axial_damping=6e5,
+    )
+    motion = HarmonicMotion(line.fairlead, (0, 0, 1.0), 2 * math.pi / CHAIN_PERIOD, CHAIN_PERIOD)
+    return case, line, motion
+
+
+def chain_heave() -> None:
+    import warnings
+
+    from moordyn_drive import run_fairlead_motion
+
+    from cablebody.statics.checks import BelowAnchorWarning
+    from cablebody.transient.lumped import simulate
+
+    warnings.simplefilter("ignore", BelowAnchorWarning)
+    case, line, motion = chain_system()
+
+    def ours(elements, rtol):
+        return simulate(
+            case,
+            CHAIN_END,
+            elements=elements,
+            motion=motion,
+            rtol=rtol,
+            output_interval=CHAIN_INTERVAL,
+            axial_damping=line.axial_damping,
+        )
+
+    def tension(result):
+        return np.linalg.norm(result.top_force, axis=1)
+
+    print(f"\nchain catenary, 1 m heave at {CHAIN_PERIOD:g} s, {CHAIN_END:g} s simulated")
+    started = time.perf_counter()
+    coarse, fine = ours(80, 1e-7), ours(160, 1e-7)
+    reference = (4 * tension(fine) - tension(coarse)) / 3
+    window = fine.time >= 2 * CHAIN_PERIOD
+    swing = float(np.ptp(reference[window]))
+    mean = float(np.mean(reference[window]))
+    nodes = {n: simulate(case, 1e-3, elements=n).position[0] for n in (10, 20, 40, 80, 160)}
+    nodes_strain = fine.position[0]
+    strain = float(np.sum(np.linalg.norm(np.diff(nodes_strain, axis=0), axis=1)) / 428.0 - 1)
+    print(
+        f"reference: Richardson of 80 and 160 elements, rtol 1e-7 "
+        f"({time.perf_counter() - started:.0f} s; they differ by "
+        f"{np.max(np.abs(tension(fine) - tension(coarse))[window]):.1f} N); "
+        f"mean {mean:.0f} N, swing {swing:.0f} N; MoorDyn's drag x (1 + {strain:.2e})"
+    )
+
+    def error(history):
+        return float(np.max(np.abs(history - reference)[window]))
+
+    rows = []
+    print("\ncablebody (lumped; wall time of the whole simulate call, best of 2 under 5 s)")
+    print("| elements | rtol | steps | wall (s) | max error (N) | / swing | / mean |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for elements in (10, 20, 40, 80, 160):
+        for rtol in (1e-4, 1e-5, 1e-6):
+            wall, run = best_of(1, lambda e=elements, r=rtol: ours(e, r))
+            if wall < 5:
+                wall = min(wall, best_of(1, lambda e=elements, r=rtol: ours(e, r))[0])
+            err = error(tension(run))
+            rows.append(
+                (
+                    "cablebody",
+                    f"{elements} elements, rtol {rtol:g}",
+                    wall,
+                    err,
+                    lambda e=elements, r=rtol: best_of(1, lambda: ours(e, r))[0],
+                )
+            )
+            print(
+                f"| {elements} | {rtol:g} | {run.statistics['steps']} | {wall:.2f} | "
+                f"{err:.1f} | {err / swing:.1e} | {err / mean:.1e} |",
+                flush=True,
+            )
+
+    scaled = line.__class__(
+        **{
+            **line.__dict__,
+            "normal_drag": line.normal_drag * (1 + strain),
+            "tangential_drag": line.tangential_drag * (1 + strain),
+        }
+    )
+    print("\nMoorDyn (RK2, BA = 6e5 N s, largest stable step; wall time of the Step calls)")
+    print("| segments | dtM (s) | wall (s) | max error (N) | / swing | / mean |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: |")
+    histories = {}
+    static = float(reference[0])
+    for segments in (10, 20, 40, 80, 160):
+        # the largest step that runs: RK2 grows on the lightly damped modes without a
+        # NaN for a while, so a run whose tension doubles (a 1 m heave swings it by 7 %)
+        # counts as blown up too
+        for factor in (0.9, 0.7, 0.5, 0.35, 0.25):
+            try:
+                run = run_fairlead_motion(
+                    scaled,
+                    segments,
+                    motion,
+                    CHAIN_END,
+                    output_interval=CHAIN_INTERVAL,
+                    step_factor=factor,
+                    nodes=nodes[segments],
+                )
+            except RuntimeError:
+                continue
+            if np.all(np.isfinite(run.top_tension)) and run.top_tension.max() < 2 * static:
+                break
+        err = error(run.top_tension)
+        histories[segments] = run.top_tension
+        rows.append(
+            (
+                "MoorDyn",
+                f"{segments} segments, dtM {run.time_step:.3g} s",
+                run.wall_time,
+                err,
+                lambda n=segments, f=factor: (
+                    run_fairlead_motion(
+                        scaled,
+                        n,
+                        motion,
+                        CHAIN_END,
+                        output_interval=CHAIN_INTERVAL,
+                        step_factor=f,
+                        nodes=nodes[n],
+                    ).wall_time
+                ),
+            )
+        )
+        print(
+            f"| {segments} | {run.time_step:.3g} | {run.wall_time:.2f} | {err:.1f} | "
+            f"{err / swing:.1e} | {err / mean:.1e} |",
+            flush=True,
+        )
+    extrapolated = (4 * histories[160] - histories[80]) / 3
+    difference = np.max(np.abs(histories[160] - histories[80])[window])
+    print(
+        f"MoorDyn extrapolated (80, 160) vs the reference: {error(extrapolated):.1f} N; "
+        f"its 80 to 160 difference {difference:.1f} N"
+    )
+
+    for level, scale, name in (
+        (1e-2, swing, "swing"),
+        (1e-3, swing, "swing"),
+        (1e-3, mean, "mean"),
+        (1e-4, mean, "mean"),
+    ):
+        within = [row for row in rows if row[3] < level * scale]
+        best = {
+            code: min((r for r in within if r[0] == code), key=lambda r: r[2], default=None)
+            for code in ("cablebody", "MoorDyn")
+        }
+        text = ", ".join(
+            f"{code}: {b[1]} {b[2]:.2f} s" if b else f"{code}: none" for code, b in best.items()
+        )
+        ratio = (
+            best["MoorDyn"][2] / best["cablebody"][2]
+            if best["MoorDyn"] and best["cablebody"]
+            else float("nan")
+        )
+        print(f"within {level:g} of the {name}: {text}; ratio {ratio:.1f}")
+        if best["MoorDyn"] and best["cablebody"]:
+            # the machine is shared: time the two settings again, alternately, 3 times each
+            walls = {"cablebody": [], "MoorDyn": []}
+            for _ in range(3):
+                for code in walls:
+                    walls[code].append(best[code][4]())
+            ours_best, theirs_best = min(walls["cablebody"]), min(walls["MoorDyn"])
+            print(
+                f"  interleaved, best of 3: cablebody {ours_best:.2f} s, MoorDyn "
+                f"{theirs_best:.2f} s; ratio {theirs_best / ours_best:.2f}",
+                flush=True,
+            )
+
+
+# ---------------------------------------------------------------------------- the snap
+def snap_peaks() -> None:
+    sys.path.insert(0, str(Path(__file__).parent))
+    sys.path.insert(0, str(Path(__file__).parent.parent / "tests"))
+    from moordyn_drive import MoorDynLine, run_fairlead_motion
+
+    from cablebody.case import case_from_dict
+    from cablebody.transient.lumped import simulate
+    from test_transient_lumped_snap import LIFT, TETHER, _drop_and_lift
+
+    damping, end = 1e4, 8.0
+    case = case_from_dict(TETHER)
+    cable = TETHER["cable"]
+    print(
+        f"\nsnap of the slack tether (axial damping {damping:g} N s): peak tension, N "
+        f"(static {cb.statics(case).top_tension:.0f} N)"
+    )
+    print("| n | cablebody (rtol 1e-5) | wall (s) | MoorDyn | dtM (s) | wall (s) |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: |")
+    for n in (20, 40, 80, 160):
+        started = time.perf_counter()
+        ours = simulate(
+            case, end, elements=n, motion=_drop_and_lift, rtol=1e-5, axial_damping=damping
+        )
+        wall = time.perf_counter() - started
+        strain = float(
+            np.sum(np.linalg.norm(np.diff(ours.position[0], axis=0), axis=1)) / cable["length"] - 1
+        )
+        line = MoorDynLine(
+            length=cable["length"],
+            diameter=cable["diameter"],
+            mass_per_length=cable["mass_per_length"],
+            axial_stiffness=cable["axial_stiffness"],
+            anchor=(TETHER["ends"]["anchor"][0], 0.0, TETHER["ends"]["anchor"][1]),
+            fairlead=(0.0, 0.0, 0.0),
+            depth=1000.0,
+            normal_drag=cable["drag"]["normal"] * (1 + strain),
+            tangential_drag=cable["drag"]["tangential"] * (1 + strain),
+            axial_damping=damping,
+        )
+        for factor in (0.25, 0.12, 0.06):  # the damping's limit falls as 1/n^2
+            try:
+                theirs = run_fairlead_motion(
+                    line,
+                    n,
+                    _drop_and_lift,
+                    end,
+                    output_interval=0.05,
+                    step_factor=factor,
+                    track_tension=(LIFT[0], end),
+                    nodes=ours.position[0],
+                )
+                break
+            except RuntimeError:
+                continue
+        print(
+            f"| {n} | {ours.max_tension:.0f} | {wall:.2f} | {theirs.max_tension:.0f} | "
+            f"{theirs.time_step:.2g} | {theirs.wall_time:.2f} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":
