@@ -14,6 +14,10 @@ changes of issue 12 item 8 (``benchmarks/reference/towed_body_stability_roots.js
 computed at 1.25 s and 12128 evaluations of F): each must be found again to 1e-9
 relative, with the same multiplicity, else the run says MOVED.
 
+The cost of one evaluation of the towed body's cable transfer (16 segments, both planes,
+at 1, 20 and 200 growth rates at once) is printed too: the in-plane one is mostly the
+4 x 4 exponential of ``linear/transfer/exponential.py``.
+
 Run: ``.venv/bin/python benchmarks/bench_stability.py [--quick]`` (``--quick`` skips the map).
 """
 
@@ -63,6 +67,25 @@ def compare_with_reference(result) -> str:
     return f"{'same' if ok else 'MOVED'}: largest relative change {worst:.1e} (limit 1e-9)"
 
 
+def transfer_cost(case, repeat: int = 7) -> None:
+    """Microseconds per growth rate of the cable's end response (the transfer built once,
+    as the stability search does), per plane and batch size."""
+    from cablebody.linear import LinearCable
+
+    transfer = LinearCable.from_statics(cb.statics(case)).transfer("segments", segments=16)
+    rng = np.random.default_rng(0)
+    print("  cable transfer, 16 segments (us per growth rate, best):", end="")
+    for m in (1, 20, 200):
+        growth_rates = rng.uniform(-2.0, 0.5, m) + 1j * rng.uniform(0.0, 10.0, m)
+        for plane in ("in-plane", "lateral"):
+            best, _, _ = best_of(
+                lambda p=plane, g=growth_rates: transfer.end_response(g, at="bottom", plane=p),
+                repeat,
+            )
+            print(f" {plane} x{m} {best / m * 1e6:.0f};", end="")
+    print()
+
+
 def main(quick: bool = False) -> None:
     kite = cb.load_case(EXAMPLES / "delaurier_kite.toml")
     cases = {
@@ -84,6 +107,7 @@ def main(quick: bool = False) -> None:
         print(f"  {name:34} {best:9.3f} {median:11.3f} {roots:6d} {evals:8d}{flag}")
         if name.startswith("towed body"):
             print(f"  {'':34} roots against the reference: {compare_with_reference(result)}")
+            transfer_cost(case)
 
     print("\nCritical length of the kite, lateral (target < 1 s):")
     best, median, point = best_of(lambda: critical_length(kite, family="lateral"), 5)

@@ -89,7 +89,7 @@ def smooth_in_current():
 class ScipySegments(Transfer):
     """A user's transfer: DeLaurier's segments by scipy's Pade ``expm`` and numpy's
     Householder QR, one growth rate at a time, with none of the package's kernels (closed
-    2 x 2 form, eigen-decomposition, pieces, Gram-Schmidt)."""
+    2 x 2 form, the balanced Taylor exponential, pieces, Gram-Schmidt)."""
 
     stations: Stations
 
@@ -374,7 +374,7 @@ def test_case_file_methods_are_the_transfer_table(settings):
 @pytest.mark.parametrize("at", ["top", "bottom"])
 def test_users_transfer_agrees_with_the_segments(smooth_in_current, plane, at):
     """The same 16 constant-coefficient segments by the user's class (Pade ``expm``,
-    Householder QR) and by ``segments`` (closed forms, eigen-decomposition, Gram-Schmidt):
+    Householder QR) and by ``segments`` (closed forms, the Taylor exponential, Gram-Schmidt):
     the impedances agree to rounding, 1e-10, and so do the analytic normalisations
     ``sum log |det R|`` that the stability's characteristic function adds (1e-10 of the
     largest: they depend on the state's scaling, which is the same, but not on the

@@ -5,24 +5,68 @@
 step by ``expm`` of an exponent (``A h`` of a segment, the Magnus ``Omega`` of a step),
 cut into pieces so that no piece lets one solution outgrow another too far, with a QR
 after every piece. The names are public to the package, not to the user.
+
+The general ``k x k`` exponential (:func:`expm_pieces_general`) works on the exponents
+after a diagonal similarity (:func:`balancing`). The cable's exponents are far from normal
+in the scaled state: an in-plane segment of a long tow cable couples ``xi`` to ``tau``
+by ``h / EA`` and ``tau`` back to ``xi`` by ``m lambda^2 h``, 1-norms of up to 4000 where
+the eigenvalues are at most 16 in modulus. Balanced, each such pair has equal moduli
+(the largest 1-norm becomes 17), and then
+
+* the real parts of the eigenvalues lie in the range of the Hermitian part's eigenvalues
+  (its numerical range), whose spread is at most ``sqrt(2) ||H - tr(H)/k I||_F``
+  (Mirsky, Mathematika 3 (1956) 127): a bound of the growth spread in a few array
+  operations, exact for a balanced 2 x 2 pair with a zero diagonal and 1.3 times the
+  spread (median) on those segments.
+  Only the exponents whose bound exceeds the allowed spread get their eigenvalues
+  (``numpy.linalg.eigvals``; 152 of the 32416 of one stability search), so the piece
+  counts are those of the exact spread;
+* ``expm`` by scaling and squaring of the degree-18 Taylor polynomial of the balanced
+  piece (:func:`expm_taylor`): seven matrix products and 0-4 squarings per matrix (4 for
+  four of those 32416; up to 11 unbalanced), all batched, no eigen-decomposition and no
+  special case at a defective matrix (``lambda = 0`` makes a segment exponent nilpotent).
+  The trace is not shifted out first (as Higham's preprocessing would): that saves few
+  squarings here and turns an exact diagonal 1 of the transfer into ``1 +- 2^s u``.
+  Not a Pade approximant: its LU solve spreads round-off into the structural zeros of an
+  inextensible segment's transfer, to which a clamped line's characteristic function is
+  sensitive (``tests/test_stability_string_modes.py``: ``log F`` moved by 7).
+
+No large BLAS product appears here: OpenBLAS threads those, which costs milliseconds per
+call on a busy machine, where the batched ``4 x 4`` products stay in one thread.
 """
 
 from __future__ import annotations
 
-import numpy as np
-from scipy.linalg import expm
+import math
 
-__all__ = ["advance", "expm_pieces", "expm_pieces_2x2", "expm_pieces_general", "thin_qr"]
+import numpy as np
+
+__all__ = [
+    "advance",
+    "balancing",
+    "expm_pieces",
+    "expm_pieces_2x2",
+    "expm_pieces_general",
+    "expm_taylor",
+    "growth_spread_bound",
+    "thin_qr",
+]
 
 #: Largest spread of the real parts of a transfer exponent's eigenvalues over one piece:
 #: beyond it the fastest-growing solution would swamp the others (e^8 ~ 3000).
 _MAX_GROWTH_SPREAD = 8.0
 
-#: Largest condition number of the eigenvectors for which ``expm`` is taken from the
-#: eigen-decomposition, whose error grows as ``cond * eps`` (2e-10 at 1e6); above it (a
-#: nearly defective exponent, e.g. at ``lambda = 0``) the slower but backward-stable
-#: :func:`scipy.linalg.expm` is used.
-_MAX_EIGENVECTOR_CONDITION = 1e6
+#: Sweeps of :func:`balancing`: on the in-plane segment exponents of a 200 m tow cable the
+#: first brings the largest 1-norm from 4000 to 27, the second to 17; a third changes
+#: nothing.
+_BALANCING_SWEEPS = 2
+
+#: Degree of the Taylor polynomial of :func:`expm_taylor`, and the largest 1-norm it is
+#: used at: the remainder is then at most ``sum_{j > 18} 1 / j! < 9e-18`` of the norm, and
+#: ``||exp(X)|| >= e^-1``, so below 2.4e-17 relative, under the unit round-off.
+_TAYLOR_DEGREE = 18
+_TAYLOR_THETA = 1.0
+_TAYLOR = tuple(1.0 / math.factorial(j) for j in range(_TAYLOR_DEGREE + 1))
 
 
 def expm_pieces(exponents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -65,60 +109,182 @@ def expm_pieces_general(exponents: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     ``p`` (shape ``(steps,)``) is the number of equal pieces each step is cut into, so
     that no piece lets one solution outgrow another by more than ``e^8`` (the carried
-    basis is re-orthonormalised after every piece). The exponential is by
-    eigen-decomposition, and by :func:`scipy.linalg.expm` where the eigenvectors are
-    ill-conditioned (a defective matrix, e.g. at ``lambda = 0``).
+    basis is re-orthonormalised after every piece): ``p = ceil(spread / 8)`` with
+    ``spread`` the largest spread, over the ``m`` growth rates, of the real parts of the
+    eigenvalues of ``M``. It is bounded by :func:`growth_spread_bound` and computed from
+    the eigenvalues only where that bound exceeds 8. The exponential is
+    :func:`expm_taylor` of the balanced exponent (:func:`balancing`), taken back by the
+    similarity; a non-finite exponent gives a non-finite transfer.
     """
-    values, vectors = np.linalg.eig(exponents)
-    spread = np.max(values.real, axis=-1) - np.min(values.real, axis=-1)
-    spread = np.where(np.isfinite(spread), spread, 0.0)
-    pieces = np.maximum(np.ceil(np.max(spread, axis=0) / _MAX_GROWTH_SPREAD), 1.0)
-    parts = exponents / pieces[None, :, None, None]
-    # expm(M / p) = V exp(w / p) V^-1 with the eigen-decomposition of M itself
     with np.errstate(all="ignore"):
-        inverse = np.linalg.inv(vectors)
-        cond = np.linalg.norm(vectors, axis=(-2, -1)) * np.linalg.norm(inverse, axis=(-2, -1))
-        scaled = values / pieces[None, :, None]
-        out = (vectors * np.exp(scaled)[..., None, :]) @ inverse
-    poor = (
-        ~np.isfinite(cond)
-        | (cond > _MAX_EIGENVECTOR_CONDITION)
-        | ~np.all(np.isfinite(out), axis=(-2, -1))
-    )
-    if np.any(poor):
-        out[poor] = expm(parts[poor])
+        scale = balancing(exponents)
+        similarity = scale[..., None, :] / scale[..., :, None]
+        balanced = exponents * similarity  # D^-1 M D: the same eigenvalues
+        pieces = _piece_counts(balanced)
+        parts = balanced / pieces[None, :, None, None]
+        out = expm_taylor(parts)
+        out *= np.swapaxes(similarity, -1, -2)  # D expm(.) D^-1
     return out, pieces.astype(int)
+
+
+def _piece_counts(balanced: np.ndarray) -> np.ndarray:
+    """``max(ceil(spread / 8), 1)`` per step, ``spread`` the largest over the growth rates
+    (axis 0) of the real parts' spread, exactly as from every matrix's eigenvalues.
+
+    Eigenvalues are taken only where :func:`growth_spread_bound` cannot decide: first the
+    growth rate with the largest bound at each step whose bound exceeds 8, then any other
+    whose bound exceeds the ``8 p`` that this one set (no other can raise ``p``).
+    """
+    bound = growth_spread_bound(balanced)
+    bound = np.where(np.isfinite(bound), bound, 0.0)
+    spread = np.zeros(bound.shape[1])
+    steps = np.nonzero(np.max(bound, axis=0) > _MAX_GROWTH_SPREAD)[0]
+    if steps.size:
+        rates = np.argmax(bound[:, steps], axis=0)
+        spread[steps] = _exact_spread(balanced[rates, steps])
+        limit = _MAX_GROWTH_SPREAD * np.maximum(np.ceil(spread / _MAX_GROWTH_SPREAD), 1.0)
+        rest = bound > limit[None, :]
+        rest[rates, steps] = False
+        if np.any(rest):
+            np.maximum.at(spread, np.nonzero(rest)[1], _exact_spread(balanced[rest]))
+    return np.maximum(np.ceil(spread / _MAX_GROWTH_SPREAD), 1.0)
+
+
+def _exact_spread(matrices: np.ndarray) -> np.ndarray:
+    """``max Re(eig) - min Re(eig)`` of each matrix of a stack (0 where not finite)."""
+    values = np.linalg.eigvals(np.where(np.isfinite(matrices), matrices, 0.0))
+    return np.max(values.real, axis=-1) - np.min(values.real, axis=-1)
+
+
+def balancing(matrices: np.ndarray, sweeps: int = _BALANCING_SWEEPS) -> np.ndarray:
+    """Diagonal ``d`` (shape ``(..., k)``) for which ``D^-1 M D`` is balanced.
+
+    Each sweep scales every index at once by the eighth root of the ratio of its row's to
+    its column's squared off-diagonal 2-norms (half of Osborne's step, since the indices
+    move together), which balances a 2 x 2 pair exactly in one sweep. An index whose row
+    or column vanishes keeps ``d = 1``. ``d`` is not rounded to powers of 2: that would
+    leave a pair off balance by up to a factor 4 and loosen :func:`growth_spread_bound`
+    (1.3 times the exact spread, median over a tow cable's segments, becomes 2.1); the
+    similarity then rounds each entry by half a unit in the last place, a componentwise
+    perturbation no larger than the exponent's own rounding.
+    """
+    k = matrices.shape[-1]
+    magnitude = (matrices.real**2 + matrices.imag**2) * (1.0 - np.eye(k))
+    # With D = diag(2^x): row i of D^-1 M D has squared norm (K 2^2x)_i 2^-2x_i, column
+    # i has (2^-2x K)_i 2^2x_i, so the step is log2 of their ratio / 8 without forming it.
+    log_scale = np.zeros(matrices.shape[:-1])
+    with np.errstate(all="ignore"):
+        for _ in range(sweeps):
+            square = np.exp2(2.0 * log_scale)
+            rows = (magnitude @ square[..., None])[..., 0]
+            columns = ((1.0 / square)[..., None, :] @ magnitude)[..., 0, :]
+            step = 0.125 * np.log2(rows / columns) - 0.5 * log_scale
+            log_scale = log_scale + np.where(np.isfinite(step), step, 0.0)
+    return np.exp2(log_scale)
+
+
+def growth_spread_bound(matrices: np.ndarray) -> np.ndarray:
+    """An upper bound of ``max Re(eig) - min Re(eig)`` of each matrix, shape ``(...)``.
+
+    The real parts of the eigenvalues lie between the extreme eigenvalues of the Hermitian
+    part ``H = (M + M^H) / 2``, whose spread is at most ``sqrt(2) ||H - tr(H)/k I||_F``
+    (Mirsky, "The spread of a matrix", Mathematika 3 (1956) 127). Tight only for a nearly
+    normal ``M``: balance first (:func:`balancing`).
+    """
+    k = matrices.shape[-1]
+    hermitian = 0.5 * (matrices + np.conj(np.swapaxes(matrices, -1, -2)))
+    squares = (hermitian.real**2 + hermitian.imag**2).reshape(*matrices.shape[:-2], k * k)
+    mean = np.trace(hermitian.real, axis1=-2, axis2=-1) / k
+    deviation = np.add.reduce(squares, axis=-1) - k * mean**2
+    return np.sqrt(2.0 * np.maximum(deviation, 0.0))
+
+
+def expm_taylor(matrices: np.ndarray) -> np.ndarray:
+    """``expm`` of a stack ``(..., k, k)`` by scaling and squaring of the degree-18 Taylor
+    polynomial, each matrix scaled by its own ``2^-s`` to a 1-norm of at most 1.
+
+    The polynomial is evaluated by Paterson and Stockmeyer's scheme in ``X^4`` (``X^2``,
+    ``X^3``, ``X^4`` and four products of Horner's rule: seven products), batched over the
+    whole stack; the squarings are applied to the matrices that need them only. No solve
+    (as a Pade approximant needs): a zero row or column of ``X`` (an inextensible straight
+    segment has ``xi' = 0``) stays exactly zero through every product and squaring, where
+    an LU solve spreads round-off of the size of the largest entry into it. Accurate to
+    about the unit round-off times ``s`` relative to the norm for a balanced matrix; an
+    unbalanced one asks for more squarings and loses more (:func:`balancing`). Non-finite
+    matrices give non-finite results.
+    """
+    k = matrices.shape[-1]
+    a = matrices
+    norm = np.max(np.ones(k) @ np.abs(a), axis=-1)  # the 1-norm: largest column sum
+    finite = np.isfinite(norm)
+    if not np.all(finite):
+        a = np.where(finite[..., None, None], a, 0.0)
+        norm = np.where(finite, norm, 0.0)
+    # 2^s >= norm / theta (frexp's exponent e: norm / theta < 2^e)
+    squarings = np.maximum(np.frexp(norm / _TAYLOR_THETA)[1], 0)
+    a = a * np.exp2(-squarings)[..., None, None]
+    powers = (a, a @ a)
+    powers += (powers[1] @ a, powers[1] @ powers[1])
+    c = _TAYLOR
+
+    def block(first: int) -> np.ndarray:
+        """``sum_{i < 4} c_{first + i} X^i`` (up to the degree): element-wise sums, not a
+        tensordot over the powers (a large BLAS product, which OpenBLAS threads)."""
+        terms = range(1, min(4, _TAYLOR_DEGREE + 1 - first))
+        out = sum(c[first + i] * powers[i - 1] for i in terms)
+        out.reshape(*a.shape[:-2], k * k)[..., :: k + 1] += c[first]
+        return out
+
+    out = block(16)
+    for first in (12, 8, 4, 0):
+        out = block(first) + powers[3] @ out
+    for level in range(int(np.max(squarings, initial=0))):
+        square = squarings > level
+        if np.all(square):
+            out = out @ out
+        else:
+            part = out[square]
+            out[square] = part @ part
+    if not np.all(finite):
+        out[~finite] = np.nan
+    return out
 
 
 def advance(transfer: np.ndarray, pieces: int, basis: np.ndarray):
     """Apply a piece transfer ``pieces`` times with QR after each; the R product."""
-    product = None
-    for _ in range(pieces):
+    basis, product = thin_qr(transfer @ basis)
+    for _ in range(pieces - 1):
         basis, r = thin_qr(transfer @ basis)
-        product = r if product is None else r @ product
+        product = r @ product
     return basis, product
 
 
 def thin_qr(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Thin QR of a stack ``(m, n, k)`` with ``k`` = 1 or 2 (Gram-Schmidt, orthogonalised
     twice), ``R`` with a real positive diagonal; ``numpy.linalg.qr`` otherwise. Only the
-    subspace and ``det R`` matter downstream, so any unitary choice of ``Q`` will do."""
+    subspace and ``det R`` matter downstream, so any unitary choice of ``Q`` will do.
+
+    (``np.add.reduce`` rather than ``np.sum``: these arrays are small, and the call is
+    made after every segment, so the wrapper's overhead counts.)
+    """
     k = a.shape[-1]
     if k == 1:
-        norm = np.sqrt(np.sum(a.real**2 + a.imag**2, axis=-2, keepdims=True))
+        norm = np.sqrt(np.add.reduce(a.real**2 + a.imag**2, axis=-2, keepdims=True))
         return a / norm, norm.astype(complex)
     if k != 2:
         return np.linalg.qr(a)
     first, second = a[..., 0], a[..., 1]
-    r11 = np.sqrt(np.sum(first.real**2 + first.imag**2, axis=-1))
+    r11 = np.sqrt(np.add.reduce(first.real**2 + first.imag**2, axis=-1))
     q1 = first / r11[..., None]
-    r12 = np.sum(q1.conj() * second, axis=-1)
+    q1_conj = q1.conj()
+    r12 = np.add.reduce(q1_conj * second, axis=-1)
     v = second - q1 * r12[..., None]
-    again = np.sum(q1.conj() * v, axis=-1)  # the second pass restores orthogonality
-    v = v - q1 * again[..., None]
-    r12 = r12 + again
-    r22 = np.sqrt(np.sum(v.real**2 + v.imag**2, axis=-1))
-    q = np.stack([q1, v / r22[..., None]], axis=-1)
+    again = np.add.reduce(q1_conj * v, axis=-1)  # the second pass restores orthogonality
+    v -= q1 * again[..., None]
+    r22 = np.sqrt(np.add.reduce(v.real**2 + v.imag**2, axis=-1))
+    q = np.empty(a.shape, complex)
+    q[..., 0] = q1
+    np.divide(v, r22[..., None], out=q[..., 1])
     r = np.zeros((*a.shape[:-2], 2, 2), complex)
-    r[..., 0, 0], r[..., 0, 1], r[..., 1, 1] = r11, r12, r22
+    r[..., 0, 0], r[..., 0, 1], r[..., 1, 1] = r11, r12 + again, r22
     return q, r

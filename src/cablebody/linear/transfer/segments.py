@@ -22,8 +22,9 @@ class SegmentTransfer(Transfer):
     """Constant coefficients per segment, so the transfer over a segment is ``expm(A h)``.
 
     Evaluated for all growth rates at once, in closed form for the 2 x 2 lateral state and
-    by eigen-decomposition in the plane, with :func:`scipy.linalg.expm` wherever the
-    eigenvectors are ill-conditioned (a defective matrix, e.g. at ``lambda = 0``). The
+    in the plane by a batched scaling-and-squaring Pade exponential of the balanced
+    exponents (:func:`~cablebody.linear.transfer.exponential.expm_pieces_general`), exact
+    at a defective matrix too (e.g. at ``lambda = 0``). The
     coefficients are the mean values over each segment, a midpoint rule: the end
     response converges to the exact ODE's as ``1/n^2``. The states are reported at the
     segments' edges.
