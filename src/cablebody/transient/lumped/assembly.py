@@ -80,6 +80,7 @@ class _Loads(NamedTuple):
     """The elements' distributed loads and their derivatives."""
 
     load: np.ndarray  # (n, 3) N: fluid on the stretched length, weight
+    per_length: np.ndarray | None  # (n, 3) N/m: the fluid load per stretched length
     d_stream: np.ndarray  # (n, 3, 3) d(fluid load)/dU, N s/m
     d_tangent: np.ndarray  # (n, 3, 3) d(fluid load per length)/dt, N/m
 
@@ -106,6 +107,24 @@ class LineSystem:
         self.extensible = model.extensible
         self.sections = list(model.sections_slices())
         self.contact_area = _at_both_ends(0.5 * model.length * model.diameter)
+        # constant pieces of every evaluation
+        self._half_mass_and_added = self.half_mass + self.half_added
+        self._fixed = model.fixed
+        self._any_fixed = bool(model.fixed.any())
+        self._all_extensible = bool(self.extensible.all())
+        self._none_extensible = not self.extensible.any()
+        self._element_mass = 2 * self.half_mass
+        self._shortest = _COLLAPSED * model.length
+        self._stiffness_per_length = model.stiffness / model.length
+        self._damping_per_length = model.damping / model.length
+        self._damped = bool(np.any(model.damping != 0))
+        # the mass matrix's isotropic part (point loads, line mass, added mass before its
+        # removal along each element's tangent), (n + 1, 3, 3)
+        self._mass_blocks = (self.isotropic_mass + _at_both_ends(self.half_added))[
+            :, None, None
+        ] * _EYE
+        covered = sum(part.stop - part.start for _, part in self.sections)
+        self._drag_everywhere = len(self.sections) == 1 and covered == model.elements
 
     def stream(self, z, frame_velocity) -> np.ndarray:
         """Velocity of the fluid relative to the supports' frame at heights ``z``, (k, 3)."""
@@ -115,8 +134,9 @@ class LineSystem:
         """The mass matrix times node vectors ``(n + 1, 3)``, with the added mass on each
         element's normal."""
         out = self.point_mass[:, None] * vector
-        out[:-1] += self._half_inertia(tangent, vector[:-1])
-        out[1:] += self._half_inertia(tangent, vector[1:])
+        bottom, top = self._end_inertia(tangent, vector)
+        out[:-1] += bottom
+        out[1:] += top
         return out
 
     # ------------------------------------------------------------------ the equations
@@ -155,51 +175,71 @@ class LineSystem:
             Jacobian keeps ``c_acc`` times the mass).
         """
         model = self.model
-        kappa = c_acc * 2 * self.half_mass + tension_scale / model.length
+        kappa = c_acc * self._element_mass + tension_scale / model.length
         elements = self._elements(position, velocity, tension, kappa)
-        gap = kappa * (model.length - elements.stretched)
-        element_rows = np.where(
-            self.extensible,
-            tension - np.where(elements.active, elements.elastic, 0.0),
-            np.where(elements.held, gap, tension),
-        )
-        loads = self._element_loads(elements, position, velocity, frame_velocity)
+        if self._all_extensible:
+            element_rows = tension - np.where(elements.active, elements.elastic, 0.0)
+        else:
+            gap = kappa * (model.length - elements.stretched)
+            held_rows = np.where(elements.held, gap, tension)
+            if self._none_extensible:
+                element_rows = held_rows
+            else:
+                element_rows = np.where(
+                    self.extensible,
+                    tension - np.where(elements.active, elements.elastic, 0.0),
+                    held_rows,
+                )
+        loads = self._element_loads(elements, position, velocity, frame_velocity, jacobian)
         pull = tension[:, None] * elements.tangent
-        force = _at_ends(pull + 0.5 * loads.load, -pull + 0.5 * loads.load)
+        half_load = 0.5 * loads.load
+        bottom_end, top_end = pull + half_load, pull - half_load
+        force = _at_ends(bottom_end, -top_end)
         frame_acc = acceleration + frame_acceleration
-        inertia_a = self._half_inertia(elements.tangent, frame_acc[:-1])
-        inertia_b = self._half_inertia(elements.tangent, frame_acc[1:])
-        mass_force = self.point_mass[:, None] * frame_acc + _at_ends(inertia_a, inertia_b)
-        damping_blocks = np.zeros((model.nodes, 3, 3))
-        stiffness_blocks = np.zeros((model.nodes, 3, 3))
-        for item in model.loads:
-            u = self.stream(position[item.node, 2], frame_velocity) - velocity[item.node]
-            force[item.node] += point_force(item, self.density, self.gravity, u)
-            if jacobian:
-                damping_blocks[item.node] += point_jacobian(item, self.density, self.gravity, u)
+        inertia_a, inertia_b = self._end_inertia(elements.tangent, frame_acc)
+        damping_blocks = stiffness_blocks = None
+        if model.loads:
+            damping_blocks = np.zeros((model.nodes, 3, 3))
+            for item in model.loads:
+                u = self.stream(position[item.node, 2], frame_velocity) - velocity[item.node]
+                force[item.node] += point_force(item, self.density, self.gravity, u)
+                if jacobian:
+                    damping_blocks[item.node] += point_jacobian(item, self.density, self.gravity, u)
         clearance = None
         if model.seabed is not None:
             clearance = position[:, 2] - model.seabed
             contact, d_position, d_velocity = self._seabed(elements, position, velocity)
             force += contact
-            stiffness_blocks -= d_position
-            damping_blocks -= d_velocity
-        node_rows = (mass_force if inertia else 0.0) - force
-        node_rows[model.fixed] = 0.0
-        end_force = np.stack(
-            [pull + 0.5 * loads.load - inertia_a, pull - 0.5 * loads.load + inertia_b], axis=1
-        )
+            stiffness_blocks = -d_position
+            damping_blocks = -d_velocity if damping_blocks is None else damping_blocks - d_velocity
+        if inertia:
+            node_rows = self.point_mass[:, None] * frame_acc - force
+            node_rows[:-1] += inertia_a
+            node_rows[1:] += inertia_b
+        else:
+            node_rows = -force
+        if self._any_fixed:
+            node_rows[self._fixed] = 0.0
+        end_force = np.empty((len(tension), 2, 3))
+        np.subtract(bottom_end, inertia_a, out=end_force[:, 0])
+        np.add(top_end, inertia_b, out=end_force[:, 1])
         banded = None
         if jacobian:
             banded = self._jacobian(
                 elements, loads, tension, kappa, damping_blocks, stiffness_blocks, c_acc, c_vel
             )
+        if self._all_extensible:
+            slack = ~elements.active
+        elif self._none_extensible:
+            slack = ~elements.held
+        else:
+            slack = np.where(self.extensible, ~elements.active, ~elements.held)
         return Evaluation(
             residual=self.layout.join(node_rows, element_rows),
             banded=banded,
             tangent=elements.tangent,
             end_force=end_force,
-            slack=np.where(self.extensible, ~elements.active, ~elements.held),
+            slack=slack,
             clearance=clearance,
         )
 
@@ -207,45 +247,67 @@ class LineSystem:
         model = self.model
         chord = position[1:] - position[:-1]
         stretched = np.sqrt(np.einsum("ki,ki->k", chord, chord))
-        tangent = chord / np.maximum(stretched, _COLLAPSED * model.length)[:, None]
+        floor = np.maximum(stretched, self._shortest)
+        tangent = chord / floor[:, None]
         relative = velocity[1:] - velocity[:-1]
-        strain = stretched / model.length - 1.0
-        rate = np.einsum("ki,ki->k", tangent, relative) / model.length
-        elastic = model.stiffness * strain + model.damping * rate
-        active = self.extensible & (strain > 0) & (elastic > 0)
-        held = ~self.extensible & (kappa * (model.length - stretched) < tension)
-        return _Elements(
-            np.maximum(stretched, _COLLAPSED * model.length),
-            tangent,
-            relative,
-            elastic,
-            active,
-            held,
-        )
+        if self._none_extensible:
+            elastic, active = np.zeros(len(stretched)), np.zeros(len(stretched), bool)
+        else:
+            strain = stretched / model.length - 1.0
+            elastic = self._stiffness_per_length * (stretched - model.length)
+            if self._damped:
+                elastic += self._damping_per_length * np.einsum("ki,ki->k", tangent, relative)
+            active = (strain > 0) & (elastic > 0)
+            if not self._all_extensible:
+                active &= self.extensible
+        if self._all_extensible:
+            held = np.zeros(len(stretched), bool)
+        else:
+            held = ~self.extensible & (kappa * (model.length - stretched) < tension)
+        return _Elements(floor, tangent, relative, elastic, active, held)
 
-    def _element_loads(self, elements, position, velocity, frame_velocity) -> _Loads:
+    def _element_loads(self, elements, position, velocity, frame_velocity, derivatives=True):
         """Fluid load on each element's stretched length at its mid-point's relative
         velocity, and its weight in the fluid."""
         n = self.model.elements
-        load = -self.weight.copy()
-        d_stream = np.zeros((n, 3, 3))
-        d_tangent = np.zeros((n, 3, 3))
+        load = -self.weight
+        per_length = d_stream = d_tangent = None
         if self.sections:
             mid_z = 0.5 * (position[1:, 2] + position[:-1, 2])
             stream = self.stream(mid_z, frame_velocity) - 0.5 * (velocity[1:] + velocity[:-1])
             stretched = elements.stretched
-            for section, part in self.sections:
-                f, du, dt = fluid_load(
+            if self._drag_everywhere:
+                ((section, _),) = self.sections
+                per_length, d_stream, d_tangent = fluid_load(
                     section.drag,
                     self.density,
                     section.diameter,
-                    stream[part],
-                    elements.tangent[part],
+                    stream,
+                    elements.tangent,
+                    derivatives,
                 )
-                load[part] += stretched[part, None] * f
-                d_stream[part] = stretched[part, None, None] * du
-                d_tangent[part] = dt
-        return _Loads(load, d_stream, d_tangent)
+                if derivatives:
+                    d_stream = d_stream * stretched[:, None, None]
+            else:
+                per_length = np.zeros((n, 3))
+                if derivatives:
+                    d_stream = np.zeros((n, 3, 3))
+                    d_tangent = np.zeros((n, 3, 3))
+                for section, part in self.sections:
+                    f, du, dt = fluid_load(
+                        section.drag,
+                        self.density,
+                        section.diameter,
+                        stream[part],
+                        elements.tangent[part],
+                        derivatives,
+                    )
+                    per_length[part] = f
+                    if derivatives:
+                        d_stream[part] = stretched[part, None, None] * du
+                        d_tangent[part] = dt
+            load = load + stretched[:, None] * per_length
+        return _Loads(load, per_length, d_stream, d_tangent)
 
     def _seabed(self, elements, position, velocity):
         model, settings = self.model, self.settings
@@ -267,52 +329,76 @@ class LineSystem:
             velocity,
         )
 
-    def _half_inertia(self, tangent, acc):
-        """Mass times acceleration of each element's half at one end, (n, 3), N."""
-        along = np.einsum("ki,ki->k", tangent, acc)
-        normal = acc - along[:, None] * tangent
-        return self.half_mass[:, None] * acc + self.half_added[:, None] * normal
+    def _end_inertia(self, tangent, acc):
+        """Mass times acceleration of each element's halves at its bottom and top ends,
+        two (n, 3) arrays, N, from node accelerations ``acc`` (n + 1, 3)."""
+        ends = []
+        for end in (acc[:-1], acc[1:]):
+            along = np.einsum("ki,ki->k", end, tangent)
+            inertia = self._half_mass_and_added[:, None] * end
+            inertia -= (self.half_added * along)[:, None] * tangent
+            ends.append(inertia)
+        return ends
 
     def _jacobian(
         self, elements, loads, tension, kappa, damping_blocks, stiffness_blocks, c_acc, c_vel
     ) -> np.ndarray:
-        model, layout = self.model, self.layout
+        layout = self.layout
         tangent, stretched = elements.tangent, elements.stretched
-        projector = _EYE - tangent[:, :, None] * tangent[:, None, :]
+        along = tangent[:, :, None] * tangent[:, None, :]
+        projector = _EYE - along
         # node rows, R = M a - F with F_a = T t + E/2, F_b = -T t + E/2:
         # d(T t)/dq_b = T P / d; dE/dq_b = f t^T + (df/dt) P; dE/dv_a = dE/dv_b = dE/dU / -2
         geometric = (tension / stretched)[:, None, None] * projector
-        per_length = (loads.load + self.weight) / stretched[:, None]
-        d_load = 0.5 * (per_length[:, :, None] * tangent[:, None, :] + loads.d_tangent @ projector)
-        d_drag = 0.25 * c_vel * loads.d_stream
-        blocks = {
-            ("a", "a"): geometric + d_load + d_drag,
-            ("a", "b"): -geometric - d_load + d_drag,
-            ("b", "a"): -geometric + d_load + d_drag,
-            ("b", "b"): geometric - d_load + d_drag,
-        }
-        mass = self.isotropic_mass[:, None, None] * _EYE + _at_both_ends(
-            self.half_added[:, None, None] * projector
-        )
-        indices = [layout.pairs[key] for key in blocks]
-        values = list(blocks.values())
-        indices += [layout.diagonal, layout.node_tension["a"], layout.node_tension["b"]]
-        values += [c_acc * mass + c_vel * damping_blocks + stiffness_blocks, -tangent, tangent]
+        if loads.per_length is None:
+            plus = minus = geometric
+        else:
+            d_load = loads.per_length[:, :, None] * tangent[:, None, :]
+            d_load += loads.d_tangent @ projector
+            d_load *= 0.5
+            plus, minus = geometric + d_load, geometric - d_load
+        pairs = np.empty((4, *plus.shape))
+        pairs[0] = plus
+        np.negative(plus, out=pairs[1])
+        np.negative(minus, out=pairs[2])
+        pairs[3] = minus
+        if loads.d_stream is not None:
+            pairs += (0.25 * c_vel) * loads.d_stream
+        # the mass matrix: isotropic, less the added mass along each element's tangent
+        removed = self.half_added[:, None, None] * along
+        diagonal = self._mass_blocks.copy()
+        diagonal[:-1] -= removed
+        diagonal[1:] -= removed
+        diagonal *= c_acc
+        if damping_blocks is not None:
+            diagonal += c_vel * damping_blocks
+        if stiffness_blocks is not None:
+            diagonal += stiffness_blocks
         # element rows
-        d_elastic = (model.stiffness / model.length)[:, None] * tangent + (
-            model.damping / model.length
-        )[:, None] * (
-            np.einsum("kij,kj->ki", projector, elements.relative) / stretched[:, None]
-            + c_vel * tangent
+        if self._all_extensible:
+            d_elastic = self._stiffness_per_length[:, None] * tangent
+            if self._damped:
+                rate = np.einsum("ki,ki->k", tangent, elements.relative)
+                normal_rate = (elements.relative - rate[:, None] * tangent) / stretched[:, None]
+                d_elastic += self._damping_per_length[:, None] * (normal_rate + c_vel * tangent)
+            wrt_top = np.where(elements.active[:, None], -d_elastic, 0.0)
+            tension_tension = np.ones(len(stretched))
+        else:
+            d_elastic = self._stiffness_per_length[:, None] * tangent + (self._damping_per_length)[
+                :, None
+            ] * (
+                np.einsum("kij,kj->ki", projector, elements.relative) / stretched[:, None]
+                + c_vel * tangent
+            )
+            wrt_top = np.where(
+                elements.active[:, None],
+                -d_elastic,
+                np.where(elements.held[:, None], -kappa[:, None] * tangent, 0.0),
+            )
+            tension_tension = np.where(elements.held, 0.0, 1.0)
+        return layout.assemble_values(
+            pairs, diagonal, -tangent, tangent, wrt_top, -wrt_top, tension_tension
         )
-        wrt_top = np.where(
-            elements.active[:, None],
-            -d_elastic,
-            np.where(elements.held[:, None], -kappa[:, None] * tangent, 0.0),
-        )
-        indices += [layout.tension_node["b"], layout.tension_node["a"], layout.tension_tension]
-        values += [wrt_top, -wrt_top, np.where(elements.held, 0.0, 1.0)]
-        return layout.assemble(indices, values)
 
 
 def _at_both_ends(values: np.ndarray) -> np.ndarray:

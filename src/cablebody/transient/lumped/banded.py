@@ -67,6 +67,21 @@ class BandedLayout:
         self._fixed_diagonal = self._flat(rows, rows)
         self.positions = (4 * nodes[:, None] + np.arange(3)).ravel()
         self.tensions = tension
+        # every entry of :meth:`assemble_values`, in its order
+        self._entries = np.concatenate(
+            [
+                *(
+                    self.pairs[key].ravel()
+                    for key in (("a", "a"), ("a", "b"), ("b", "a"), ("b", "b"))
+                ),
+                self.diagonal.ravel(),
+                self.node_tension["a"].ravel(),
+                self.node_tension["b"].ravel(),
+                self.tension_node["b"].ravel(),
+                self.tension_node["a"].ravel(),
+                self.tension_tension.ravel(),
+            ]
+        )
 
     def _flat(self, rows, cols) -> np.ndarray:
         """Index of ``A[rows, cols]`` in the banded array, column by column."""
@@ -86,6 +101,41 @@ class BandedLayout:
             weights=np.concatenate([v.ravel() for v in values]),
             minlength=_ROWS * self.size,
         )
+        flat[self._fixed_entries] = 0.0
+        flat[self._fixed_diagonal] = 1.0
+        return flat.reshape(self.size, _ROWS).T
+
+    def assemble_values(
+        self, pairs, diagonal, bottom_tension, top_tension, top_row, bottom_row, tension_row
+    ) -> np.ndarray:
+        """:meth:`assemble` with the line's entries in their fixed order.
+
+        Parameters
+        ----------
+        pairs : ndarray, shape (4, n, 3, 3)
+            Each element's node-node blocks: (bottom, bottom), (bottom, top), (top, bottom),
+            (top, top).
+        diagonal : ndarray, shape (n + 1, 3, 3)
+            Each node's own block (added to the pairs' on the diagonal).
+        bottom_tension, top_tension : ndarray, shape (n, 3)
+            Derivatives of the bottom and top nodes' rows with the element's tension.
+        top_row, bottom_row : ndarray, shape (n, 3)
+            Derivatives of each element's row with its top and bottom node's position.
+        tension_row : ndarray, shape (n,)
+            Derivative of each element's row with its tension.
+        """
+        values = np.concatenate(
+            [
+                pairs.ravel(),
+                diagonal.ravel(),
+                bottom_tension.ravel(),
+                top_tension.ravel(),
+                top_row.ravel(),
+                bottom_row.ravel(),
+                tension_row,
+            ]
+        )
+        flat = np.bincount(self._entries, weights=values, minlength=_ROWS * self.size)
         flat[self._fixed_entries] = 0.0
         flat[self._fixed_diagonal] = 1.0
         return flat.reshape(self.size, _ROWS).T

@@ -21,6 +21,7 @@ estimate, not from the axial wave speed.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -33,23 +34,23 @@ class GeneralisedAlpha:
 
     rho_inf: float
 
-    @property
+    @cached_property
     def alpha_m(self) -> float:
         return (2 * self.rho_inf - 1) / (self.rho_inf + 1)
 
-    @property
+    @cached_property
     def alpha_f(self) -> float:
         return self.rho_inf / (self.rho_inf + 1)
 
-    @property
+    @cached_property
     def gamma(self) -> float:
         return 0.5 - self.alpha_m + self.alpha_f
 
-    @property
+    @cached_property
     def beta(self) -> float:
         return 0.25 * (self.gamma + 0.5) ** 2
 
-    @property
+    @cached_property
     def error_constant(self) -> float:
         """``C`` of the local position error ``C h^2 (a_{k+1} - a_k)``.
 
@@ -72,17 +73,16 @@ class GeneralisedAlpha:
 
     def update(self, state: State, step: float, position: np.ndarray):
         """``(a, v, q'')`` at the step's end from its positions."""
-        pseudo = (
-            position
-            - state.position
-            - step * state.velocity
-            - step**2 * (0.5 - self.beta) * state.pseudo
-        ) / (self.beta * step**2)
-        gamma, alpha_m, alpha_f = self.gamma, self.alpha_m, self.alpha_f
+        gamma, alpha_m, alpha_f, beta = self.gamma, self.alpha_m, self.alpha_f, self.beta
+        pseudo = position - state.position
+        pseudo -= step * state.velocity
+        pseudo -= (step**2 * (0.5 - beta)) * state.pseudo
+        pseudo *= 1.0 / (beta * step**2)
         velocity = state.velocity + step * ((1 - gamma) * state.pseudo + gamma * pseudo)
-        acceleration = (
-            (1 - alpha_m) * pseudo + alpha_m * state.pseudo - alpha_f * state.acceleration
-        ) / (1 - alpha_f)
+        acceleration = (1 - alpha_m) * pseudo
+        acceleration += alpha_m * state.pseudo
+        acceleration -= alpha_f * state.acceleration
+        acceleration *= 1.0 / (1 - alpha_f)
         return pseudo, velocity, acceleration
 
     def rescaled(self, state: State, old_step: float, new_step: float) -> State:

@@ -26,7 +26,9 @@ def _outer(a, b):
     return a[:, :, None] * b[:, None, :]
 
 
-def fluid_load(law: DragLaw, density: float, diameter: float, stream, tangent):
+def fluid_load(
+    law: DragLaw, density: float, diameter: float, stream, tangent, derivatives: bool = True
+):
     """Fluid load per stretched length on elements, and its derivatives.
 
     The relative velocity ``U`` is resolved on the element, ``v_t = U . t`` and
@@ -42,6 +44,8 @@ def fluid_load(law: DragLaw, density: float, diameter: float, stream, tangent):
         Velocity of the fluid relative to each element, m/s.
     tangent : ndarray, shape (k, 3)
         Unit tangents.
+    derivatives : bool
+        Return the derivatives too (else they are None).
 
     Returns
     -------
@@ -55,27 +59,26 @@ def fluid_load(law: DragLaw, density: float, diameter: float, stream, tangent):
     normal_part = stream - v_t[:, None] * tangent
     v_n = np.sqrt(np.einsum("ki,ki->k", normal_part, normal_part))
     normal = normal_part / np.where(v_n > 0, v_n, 1.0)[:, None]
-    f_t, f_n = law.loads(density, diameter, v_t, v_n)
-    secant = law.normal_secant(density, diameter, v_t, v_n)
-    jac = law.jacobian(density, diameter, v_t, v_n)
-    a_tt, a_tn, a_nt, a_nn = (np.broadcast_to(np.asarray(j, float), v_t.shape) for j in jac)
-    f_t = np.broadcast_to(f_t, v_t.shape)
-    load = f_t[:, None] * tangent + np.asarray(f_n)[:, None] * normal
-    tt, nn = _outer(tangent, tangent), _outer(normal, normal)
-    secant = np.broadcast_to(secant, v_t.shape)[:, None, None]
-    d_stream = (
-        _outer(tangent, a_tt[:, None] * tangent + a_tn[:, None] * normal)
-        + _outer(normal, a_nt[:, None] * tangent + a_nn[:, None] * normal)
-        + secant * (_EYE - tt - nn)
+    f_t, f_n = (np.asarray(f, float)[..., None] for f in law.loads(density, diameter, v_t, v_n))
+    load = f_t * tangent + f_n * normal
+    if not derivatives:
+        return load, None, None
+    secant = np.asarray(law.normal_secant(density, diameter, v_t, v_n), float)[..., None]
+    a_tt, a_tn, a_nt, a_nn = (
+        np.asarray(j, float)[..., None] for j in law.jacobian(density, diameter, v_t, v_n)
     )
+    # df/dU = t (a_tt t + a_tn n)^T + n (a_nt t + a_nn n)^T + s (I - t t^T - n n^T)
+    d_stream = _outer(tangent, (a_tt - secant) * tangent + a_tn * normal) + _outer(
+        normal, a_nt * tangent + (a_nn - secant) * normal
+    )
+    d_stream += secant[..., None] * _EYE
+    # df/dt = t (a_tt U - a_tn v_t n)^T + f_t I + n (a_nt U - a_nn v_t n)^T - s t U^T
+    #         - s v_t (I - n n^T)
     vt = v_t[:, None]
-    d_tangent = (
-        _outer(tangent, a_tt[:, None] * stream - a_tn[:, None] * vt * normal)
-        + f_t[:, None, None] * _EYE
-        + _outer(normal, a_nt[:, None] * stream - a_nn[:, None] * vt * normal)
-        - secant * _outer(tangent, stream)
-        - secant * vt[:, :, None] * (_EYE - nn)
+    d_tangent = _outer(tangent, (a_tt - secant) * stream - (a_tn * vt) * normal) + _outer(
+        normal, a_nt * stream + ((secant - a_nn) * vt) * normal
     )
+    d_tangent += (f_t - secant * vt)[..., None] * _EYE
     return load, d_stream, d_tangent
 
 

@@ -47,7 +47,7 @@ def _checked(values, name: str, t: float):
             f"{name}: expected (position, velocity[, acceleration]), each 3 numbers, at "
             f"t = {t:.6g} s, got {values!r}"
         ) from None
-    if len(arrays) not in (2, 3) or not all(np.all(np.isfinite(a)) for a in arrays):
+    if len(arrays) not in (2, 3) or not np.isfinite(np.array(arrays)).all():
         raise InputError(
             f"{name}: expected 2 or 3 finite 3-vectors (position, velocity[, acceleration]) at "
             f"t = {t:.6g} s, got {values!r}"

@@ -36,6 +36,8 @@ __all__ = ["simulate"]
 
 #: Newton has converged when its last correction is this fraction of the error tolerance.
 _NEWTON_TOLERANCE = 0.03
+#: A kept Newton matrix is rebuilt when a correction is more than this part of the last.
+_CONTRACTION = 0.25
 #: Step-size factors: growth at most, shrink at most, after a failed Newton, safety.
 _GROW, _SHRINK, _NEWTON_FAILED, _SAFETY = 2.0, 0.2, 0.25, 0.9
 
@@ -198,12 +200,15 @@ class _Run:
         self.settings, self.duration = settings, duration
         self.scheme = GeneralisedAlpha(settings.rho_inf)
         self.statistics = {"steps": 0, "rejected": 0, "newton_iterations": 0}
+        self.fixed_nodes = [int(node) for node in np.flatnonzero(model.fixed)]
 
     def run(self, state: State, scale: float, static_iterations: int) -> LumpedResult:
         settings, duration, model = self.settings, self.duration, self.model
         self.scale = scale
         self.atol_q = settings.atol_position or settings.rtol * float(model.node_s[-1])
         self.atol_t = settings.atol_tension or settings.rtol * scale
+        self.weights = np.full(self.system.layout.size, 1.0 / self.atol_q)
+        self.weights[self.system.layout.tensions] = 1.0 / self.atol_t
         max_step = settings.max_step or 0.1 * duration
         step = min(settings.first_step or 1e-3 * duration, max_step)
         first = self._evaluate(state, step)
@@ -289,7 +294,7 @@ class _Run:
         """One step, with its error estimate (the state None when Newton fails)."""
         scheme, model = self.scheme, self.model
         time = state.time + step
-        fixed = _Prescribed(model, state, self.drive, time)
+        fixed = _Prescribed(self.fixed_nodes, state, self.drive, time)
         position = fixed.positions(scheme.predict(state, step))
         solved = self._newton(state, step, time, fixed, position, state.tension.copy())
         if solved is None:
@@ -303,14 +308,23 @@ class _Run:
 
     def _newton(self, state, step, time, fixed, position, tension):
         """Newton's method on the equations at the step's end: ``(positions, tensions,
-        last evaluation, factors of its matrix)``, or None if it does not converge."""
+        last evaluation, factors of its matrix)``, or None if it does not converge.
+
+        A simplified Newton: the matrix is built and factored at the predictor and kept
+        while the corrections shrink by at least ``_CONTRACTION`` an iteration and no
+        element or node changes regime (slack or taut, on or off the seabed: the matrix of
+        a semi-smooth Newton must be that of the current regime); otherwise it is rebuilt
+        at the current iterate.
+        """
         scheme, system = self.scheme, self.system
+        layout = system.layout
         c_acc, c_vel = scheme.factors(step)
         frame_velocity, frame_acceleration = self.drive.frame_at(time)
         previous = math.inf
+        factors = kept = None
         for _ in range(self.settings.max_newton):
             _, velocity, acceleration = fixed.kinematics(scheme.update(state, step, position))
-            ev = system.evaluate(
+            arguments = (
                 position,
                 velocity,
                 acceleration,
@@ -321,23 +335,45 @@ class _Run:
                 c_vel,
                 self.scale,
             )
+            fresh = factors is None
+            ev = system.evaluate(*arguments, jacobian=fresh)
             self.statistics["newton_iterations"] += 1
-            try:
-                factors = system.layout.factor(ev.banded)
-            except LinAlgError:
-                return None
-            d_position, d_tension = system.layout.split(system.layout.solve(factors, -ev.residual))
-            size = max(
-                float(np.max(np.abs(d_position))) / self.atol_q,
-                float(np.max(np.abs(d_tension), initial=0.0)) / self.atol_t,
-            )
+            if not fresh and not _same_regime(ev, kept):
+                fresh = True  # an element went slack or taut, a node touched or left
+                ev = system.evaluate(*arguments)
+            if fresh:
+                factors, kept = self._factor(ev), ev
+                if factors is None:
+                    return None
+            correction = layout.solve(factors, -ev.residual)
+            size = self._size(correction)
+            if not fresh and not size <= _CONTRACTION * previous:
+                # the kept matrix no longer contracts: rebuild it here
+                factors = self._factor(system.evaluate(*arguments))
+                if factors is None:
+                    return None
+                fresh = True
+                correction = layout.solve(factors, -ev.residual)
+                size = self._size(correction)
             if not math.isfinite(size) or size > 2 * previous:
                 return None
+            d_position, d_tension = layout.split(correction)
             position, tension = position + d_position, tension + d_tension
             if size <= _NEWTON_TOLERANCE:
                 return position, tension, ev, factors
             previous = size
         return None
+
+    def _factor(self, ev):
+        """The LU factors of an evaluation's Newton matrix, or None if it is singular."""
+        try:
+            return self.system.layout.factor(ev.banded)
+        except LinAlgError:
+            return None
+
+    def _size(self, correction) -> float:
+        """A Newton correction over the tolerances (positions and tensions)."""
+        return float(np.max(np.abs(correction) * self.weights))
 
     def _error(self, old: State, new: State, step: float, ev, factors, c_acc):
         """The local error estimates of positions and tensions over their tolerances.
@@ -367,23 +403,26 @@ class _Run:
 class _Prescribed:
     """The fixed nodes' motion at a step's end: the anchor held, the top driven."""
 
-    def __init__(self, model, state: State, drive: _Drive, time: float):
-        self.fixed = model.fixed
-        self.position = state.position.copy()
-        self.velocity = np.zeros_like(state.position)
-        self.acceleration = np.zeros_like(state.position)
-        if model.fixed[-1]:
-            self.position[-1], self.velocity[-1], self.acceleration[-1] = drive.top(time)
+    def __init__(self, nodes: list, state: State, drive: _Drive, time: float):
+        self.nodes = nodes  # the fixed nodes, bottom to top
+        self.position = {node: state.position[node].copy() for node in nodes}
+        self.velocity = dict.fromkeys(nodes, 0.0)
+        self.acceleration = dict.fromkeys(nodes, 0.0)
+        top = len(state.position) - 1
+        if top in self.position:
+            self.position[top], self.velocity[top], self.acceleration[top] = drive.top(time)
 
     def positions(self, position: np.ndarray) -> np.ndarray:
-        position[self.fixed] = self.position[self.fixed]
+        for node in self.nodes:
+            position[node] = self.position[node]
         return position
 
     def kinematics(self, values):
         """The scheme's ``(a, v, q'')`` with the fixed nodes' own."""
         pseudo, velocity, acceleration = values
-        velocity[self.fixed] = self.velocity[self.fixed]
-        acceleration[self.fixed] = self.acceleration[self.fixed]
+        for node in self.nodes:
+            velocity[node] = self.velocity[node]
+            acceleration[node] = self.acceleration[node]
         return pseudo, velocity, acceleration
 
 
@@ -441,6 +480,13 @@ def _towards(remaining: float, step: float) -> float:
     if remaining < 1.5 * step:
         return 0.5 * remaining
     return step
+
+
+def _same_regime(ev, kept) -> bool:
+    """Whether two evaluations have the same slack elements and seabed contacts."""
+    if not np.array_equal(ev.slack, kept.slack):
+        return False
+    return ev.clearance is None or np.array_equal(ev.clearance < 0, kept.clearance < 0)
 
 
 def _contact(ev):
