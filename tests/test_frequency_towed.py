@@ -271,3 +271,52 @@ def test_a_point_body_tow_in_heave_and_surge_is_the_time_domain(motion, column):
     ratio = measured / expected
     assert abs(abs(ratio) - 1) < 0.01
     assert abs(math.degrees(np.angle(ratio))) < 2.0
+
+
+def test_a_sphere_on_a_light_cable_is_the_closed_form_forced_pendulum():
+    """A point body on 100 m of a nearly massless, dragless, inextensible line: the link
+    keeps its length and turns, so across it the body is the forced oscillator
+    ``(M lambda^2 + J_nn lambda + T/L) eta = (T/L) eta_t - J_ne lambda xi_t`` (``J`` the
+    body's drag derivatives in the link's frame, ``xi_t, eta_t`` the towing point's motion
+    along and across the link), along it ``xi = xi_t``, and the tension is what the
+    along-link balance needs, ``dT = M lambda^2 xi_t + J_ee lambda xi_t + J_en lambda eta``.
+    Within 3e-3 from 0.2 to 2 rad/s (seen 2.1e-3: the line's own 1 g/m, which a ten times
+    heavier line makes ten times larger)."""
+    import math
+
+    from cablebody.frequency.towed import point_body
+
+    case = _point_body().replace(
+        {
+            "cable": {
+                "length": "100 m",
+                "diameter": "0.3 mm",
+                "mass_per_length": "0.001 kg/m",
+                "drag": {"law": "normal-tangential", "normal": 0.0, "tangential": 0.0},
+            }
+        }
+    )
+    equilibrium = cb.statics(case)
+    omega = np.array([0.2, 0.5, 1.0, 2.0])
+    response = towed_response(case, omega, equilibrium)
+    body = point_body(equilibrium)
+    drag = body.coefficients[1][np.ix_([0, 2], [0, 2])]
+    mass = body.coefficients[2][0, 0]
+    tension, length = equilibrium.bottom_tension, case.cable.length
+    phi = equilibrium.bottom_angle
+    e = np.array([math.cos(phi), math.sin(phi)])  # along the link, body to towing point
+    n = np.array([-math.sin(phi), math.cos(phi)])
+    (j_ee, j_en), (j_ne, j_nn) = [[a @ drag @ b for b in (e, n)] for a in (e, n)]
+    lam = 1j * omega
+    for column, motion in enumerate(np.eye(2)):
+        xi, eta_top = motion @ e, motion @ n
+        eta = (tension / length * eta_top - j_ne * lam * xi) / (
+            mass * lam**2 + j_nn * lam + tension / length
+        )
+        expected_tension = mass * lam**2 * xi + j_ee * lam * xi + j_en * lam * eta
+        expected_body = xi * e[:, None] + eta[None, :] * n[:, None]  # (x, z) by frequency
+        for k in range(2):
+            np.testing.assert_allclose(
+                response.body_motion[:, k, column], expected_body[k], rtol=3e-3, atol=1e-12
+            )
+        np.testing.assert_allclose(response.top_tension[:, column], expected_tension, rtol=3e-3)
