@@ -22,7 +22,10 @@ of the line on the seabed the top block is symmetric without friction, but Coulo
 friction is not conservative, so with friction it is not; and the bottom rows of a
 grounded line are not the transpose of the top's (the seabed's reaction, moved with the
 anchor, is not a force on it). In a current the stiffness is in general not symmetric
-(the drag is a follower load); it is not computed yet (:class:`NotApplicableError`).
+(the drag is a follower load); it is not computed here (:class:`NotApplicableError`): a
+system differences such a line's end forces instead (:mod:`cablebody.system.current`), and
+the linearised cable gives its operators at any frequency, zero included
+(:meth:`cablebody.linear.LinearCable.quasi_static_stiffness`, docs/theory/grounded.md).
 """
 
 from __future__ import annotations
