@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+import cablebody as cb
 import cablebody.system as cs
 from cablebody.commands import system_demo
 from cablebody.io.embedded import embedded_case_names
@@ -32,14 +33,15 @@ def test_a_case_selection_leaves_the_systems_out(tmp_path):
     assert result.summary == {} and result.markdown == "" and not list(tmp_path.iterdir())
 
 
-def test_the_section_runs_both_examples_and_writes_its_figures(section):
+def test_the_section_runs_the_three_examples_and_writes_their_figures(section):
     directory, result = section
     assert result.key == "system" and not result.failures
-    assert set(result.summary) == {system_demo.OC3, system_demo.BUOY}
+    assert set(result.summary) == {system_demo.OC3, system_demo.BUOY, system_demo.BRIDLE}
     expected = {
         directory / f"{system_demo.OC3}_offset_curve.png",
         directory / f"{system_demo.OC3}_impedance.png",
         directory / f"{system_demo.BUOY}_plan.png",
+        directory / f"{system_demo.BRIDLE}_plan.png",
     }
     assert set(result.figures) == expected
     for path in expected:
@@ -140,3 +142,14 @@ def test_damaged_buoy_agrees_with_moorpy(section):
     intact, broken = (math.hypot(*entry[case]["body_offset"][:2]) for case in ("intact", "damaged"))
     assert broken > 10 * intact
     assert entry["removed"] == ["chain2", "rope2", "float2"]
+
+
+def test_the_bridle_tow_is_the_one_line_towed_case(section):
+    """The demo's bridle tow: its tow cable's top tension beside the one-line towed case,
+    as its text says (1e-6; tests/test_system_bridle.py checks the rest)."""
+    _, result = section
+    entry = result.summary[system_demo.BRIDLE]
+    one_line = cb.statics(cb.load_case(EXAMPLES / "towed_body.toml"))
+    top = entry["top_tension"][entry["lines"].index("tow_cable")]
+    assert top == pytest.approx(one_line.top_tension, rel=1e-6)
+    assert "equals the one-line towed case" in result.markdown

@@ -21,6 +21,7 @@ __all__ = ["BUOY", "DAMAGED_LEG", "OC3", "system_section"]
 #: The examples the section runs (``examples/<name>.toml``).
 OC3 = "system_oc3_hywind"
 BUOY = "system_buoy_three_legs"
+BRIDLE = "system_bridle_tow"
 #: The buoy's leg removed in the damaged case: its lines and its float.
 DAMAGED_LEG = {"lines": ("chain2", "rope2"), "points": ("float2",)}
 #: OC3's offset curve: offsets along x (m), and the impedance's frequencies (rad/s).
@@ -105,7 +106,7 @@ def impedance_figure(impedance, body: str):
 
 def system_section(directory: Path, names: Sequence[str]):
     """OC3's equilibrium, stiffness, offset curve and impedance; the buoy intact and
-    damaged. Run with the whole demo (not when ``--case`` picks some cases)."""
+    damaged; the bridle tow. Run with the whole demo (not when ``--case`` picks some cases)."""
     from ..io.embedded import embedded_case_names
     from .demo import SectionResult, case_progress, record_failure
 
@@ -123,8 +124,9 @@ def system_section(directory: Path, names: Sequence[str]):
         "small rotations). The tests check them against MoorPy to 1e-6.",
         "",
     ]
-    for index, (name, run) in enumerate(((OC3, _oc3), (BUOY, _buoy)), 1):
-        with case_progress(index, 2, name, "system statics") as progress:
+    runs = ((OC3, _oc3), (BUOY, _buoy), (BRIDLE, _bridle))
+    for index, (name, run) in enumerate(runs, 1):
+        with case_progress(index, len(runs), name, "system statics") as progress:
             try:
                 text, summary, drawn = run(directory)
             except CablebodyError as error:  # reported in the section; the demo goes on
@@ -197,6 +199,37 @@ def _oc3(directory: Path):
         "",
     ]
     return text, summary, save_figures(drawn, directory, OC3)
+
+
+def _bridle(directory: Path):
+    """The two-legged bridle tow: the body's attitude, the legs' share, and the tow cable
+    beside the one-line towed case of the same cable and body."""
+    from .. import statics as line_statics
+    from ..io.embedded import embedded_case, examples_directory
+    from ..system import load_system, plot_plan, statics
+    from .common import new_figure
+    from .figures import save_figures
+
+    system = load_system(examples_directory() / f"{BRIDLE}.toml")
+    result = statics(system)
+    one_line = line_statics(embedded_case("towed_body"))
+    figure = new_figure((7, 5.5))
+    plot_plan(result, ax=figure.subplots(), title=f"{BRIDLE}: plan")
+    summary = _entry(result, "towfish")
+    top = result.top_tension("tow_cable")
+    legs = [result.top_tension(name) for name in ("leg_port", "leg_starboard")]
+    text = [
+        f"### {BRIDLE}: a towfish on a two-legged bridle at 4 knots",
+        "",
+        f"Equilibrium of 'towfish': {_pose(result.body_positions['towfish'])} (the bridle "
+        f"at its nose, the drag behind it: it trails nose down). The tow cable's top "
+        f"tension {top / 1e3:.4f} kN equals the one-line towed case of the same cable and "
+        f"body (examples/towed_body.toml: {one_line.top_tension / 1e3:.4f} kN), its end "
+        f"carrying the body's load through the weightless legs "
+        f"({legs[0] / 1e3:.4g} and {legs[1] / 1e3:.4g} kN each).",
+        "",
+    ]
+    return text, summary, save_figures({"plan": figure}, directory, BRIDLE)
 
 
 def _buoy(directory: Path):

@@ -13,6 +13,8 @@ towards -x of its anchor is solved mirrored in x.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
+from contextvars import ContextVar
 
 import numpy as np
 from scipy.optimize import root
@@ -24,7 +26,7 @@ from .profile import PlanePiece
 from .seabed import Ungrounded, check_clear_of_seabed, grounding
 from .shooting import Shot, end_records, profile_of, records_of, weight_scale, with_joints
 
-__all__ = ["solve_two_point"]
+__all__ = ["solve_two_point", "warm_start"]
 
 #: The end-position mismatch (relative to the length) at which a root is accepted, in
 #: units of the integration's ``rtol``. The mismatch is the integration's accumulated
@@ -47,6 +49,26 @@ _CONTINUATION_START = 0.1
 _CONTINUATION_STEPS = 10
 #: The smallest step of the stream's factor the continuation takes (halving from 0.1).
 _SMALLEST_CONTINUATION_STEP = 0.1 / 64
+
+
+#: A warm start for repeated solves of one line at nearby ends (a system's Newton,
+#: :func:`warm_start`): the anchor force ``(T_0, phi_0, heading)`` of its last answer.
+_WARM: ContextVar[dict | None] = ContextVar("two_point_warm_start", default=None)
+
+
+@contextmanager
+def warm_start(memory: dict):
+    """Within the block, :func:`solve_two_point` starts from the anchor force kept in
+    ``memory`` (one dict per line; filled by the first solve) before its usual first guess
+    and continuation, and keeps its answer there: a line solved again at nearby ends
+    converges in a few shots instead of bringing a current in from still water. The
+    answer is the same equilibrium to the solve's tolerance; outside such a block nothing
+    changes."""
+    token = _WARM.set(memory)
+    try:
+        yield memory
+    finally:
+        _WARM.reset(token)
 
 
 def solve_two_point(
@@ -174,7 +196,14 @@ def solve_two_point(
         mismatch = np.max(np.abs(residual(answer, eqs)))
         return bool(mismatch < tolerance), answer
 
-    ok, q = solve_at(eqs_full, guess)
+    memory = _WARM.get()
+    ok = False
+    if memory is not None and "anchor_force" in memory:  # the same line's last answer
+        tension0, phi0, heading0 = memory["anchor_force"]
+        warm = [1.0 + math.log(max(tension0, 1e-6 * scale) / scale), phi0]
+        ok, q = solve_at(eqs_full, np.array(warm if line.planar else [*warm, heading0 - azimuth]))
+    if not ok:
+        ok, q = solve_at(eqs_full, guess)
     if not ok and line.stream.at_rest:
         raise NoEquilibriumError(f"no equilibrium found for the line{_why(blocked)}")
     if not ok:
@@ -203,6 +232,9 @@ def solve_two_point(
         raise StaticsError(
             f"two-point solve did not converge (mismatch {np.max(np.abs(check)) * length:.3g} m)"
         )
+    if memory is not None:
+        heading0 = azimuth + (0.0 if line.planar else float(q[2]))
+        memory["anchor_force"] = (scale * math.exp(q[0] - 1.0), float(q[1]), heading0)
     grounded, heading, path = shoot(q, eqs_full, dense=True)
     pieces = list(path.pieces)
     if grounded is not None:

@@ -351,6 +351,14 @@ def _solve_line(system: System, index: int, positions: dict) -> LineState:
     return LineState(result=result, top=second, bottom=first, warnings=tuple(caught))
 
 
+#: Each system's lines' last anchor forces, for warm starts in a current.
+_WARM_STARTS = IdentityMemo(kept=16)
+
+
+def _new_memory(system: System) -> dict:
+    return {}
+
+
 def _line_statics(system: System, index: int, anchor, fairlead, seabed: bool, names):
     """``cb.statics`` of line ``index`` as the two-point case from ``anchor`` to
     ``fairlead`` (on the system's seabed if ``seabed``)."""
@@ -368,7 +376,15 @@ def _line_statics(system: System, index: int, anchor, fairlead, seabed: bool, na
     except (ValueError, InputError) as error:
         raise CaseError(f"lines[{index}] ({line.name!r}): {_first_line(error)}") from None
     try:
-        return statics(case)
+        if system.fluid.is_quiescent:
+            return statics(case)
+        from ..statics.two_point import warm_start
+
+        # in a current each solve would bring the stream in from still water: start from
+        # the same line's last answer instead (the Newton moves its ends a little)
+        memory = _WARM_STARTS(system, _new_memory).setdefault(line.name, {})
+        with warm_start(memory):
+            return statics(case)
     except StaticsError as error:
         first, second = names
         raise type(error)(f"line {line.name!r} from {first!r} to {second!r}: {error}") from None
