@@ -125,3 +125,13 @@ def load_scale(result) -> float:
     return max(
         result.top_tension, result.bottom_tension, abs(props.weight_in_fluid) * case.cable.length
     )
+
+
+def numeric_keys(value, key=None) -> set:
+    """The keys under which a JSON-like summary holds floats (anywhere in it): each needs
+    its unit in the summary's units table."""
+    if isinstance(value, dict):
+        return set().union(*(numeric_keys(item, name) for name, item in value.items()))
+    if isinstance(value, list):
+        return set().union(*(numeric_keys(item, key) for item in value))
+    return {key} if isinstance(value, float) and key is not None else set()

@@ -21,7 +21,7 @@ import cablebody as cb
 from cablebody.cli import app
 from cablebody.commands.common import significant
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, numeric_keys
 
 HA = EXAMPLES / "hopland_HA_0.566.toml"
 MOORING = EXAMPLES / "mooring_two_point_seabed.toml"
@@ -292,17 +292,5 @@ def test_console_script_full_demo(tmp_path):
     assert len(list(out.glob("*_statics.png"))) == len(summary["cases"]) >= 9
     assert all("error" not in entry for entry in summary["statics"].values())
     # Every number in the report has its unit in the file's "units" block.
-    numeric: set[str] = set()
-
-    def walk(value, key=None):
-        if isinstance(value, dict):
-            for name, item in value.items():
-                walk(item, name)
-        elif isinstance(value, list):
-            for item in value:
-                walk(item, key)
-        elif isinstance(value, float) and key is not None:
-            numeric.add(key)
-
-    walk({k: v for k, v in summary.items() if k != "units"})
+    numeric = numeric_keys({k: v for k, v in summary.items() if k != "units"})
     assert numeric <= set(summary["units"]), numeric - set(summary["units"])

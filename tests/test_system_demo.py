@@ -15,7 +15,7 @@ from cablebody.commands import system_demo
 from cablebody.io.embedded import embedded_case_names
 from cablebody.io.variables import SUMMARY_UNITS
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, numeric_keys
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -52,19 +52,7 @@ def test_the_section_runs_the_three_examples_and_writes_their_figures(section):
 def test_every_number_of_the_summary_has_its_unit(section):
     """As summary.json's "units" block needs (the full demo's test walks it the same way)."""
     _, result = section
-    keys: set[str] = set()
-
-    def walk(value, key=None):
-        if isinstance(value, dict):
-            for name, item in value.items():
-                walk(item, name)
-        elif isinstance(value, list):
-            for item in value:
-                walk(item, key)
-        elif isinstance(value, float):
-            keys.add(key)
-
-    walk(result.summary)
+    keys = numeric_keys(result.summary)
     assert keys and keys <= set(SUMMARY_UNITS), keys - set(SUMMARY_UNITS)
 
 

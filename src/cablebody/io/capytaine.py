@@ -94,13 +94,7 @@ def buoy_from_capytaine(
         values = values.transpose("omega", "influenced_dof", "radiating_dof").values
         return MatrixTable(omega=omega, values=_rows(np.real(values)))
 
-    force = np.zeros((len(omega), 3), complex)
-    for name in _FORCES:
-        if name in data:
-            part = data[name].sel(influenced_dof=dofs)
-            if "wave_direction" in part.dims:
-                part = part.sel(wave_direction=wave_direction, method="nearest")
-            force = force + np.conj(part.transpose("omega", "influenced_dof").values)
+    force = exciting_force(data, dofs, wave_direction)
     if hydrostatic is None and "hydrostatic_stiffness" in data:
         stiffness = data["hydrostatic_stiffness"].sel(radiating_dof=dofs, influenced_dof=dofs)
         hydrostatic = stiffness.transpose("influenced_dof", "radiating_dof").values.real
@@ -122,6 +116,20 @@ def buoy_from_capytaine(
         first = error.errors()[0]
         field = ".".join(str(p) for p in first["loc"]) or "buoy"
         raise InputError(f"{source}: {field}: {first['msg']}") from None
+
+
+def exciting_force(data: xr.Dataset, dofs, wave_direction: float) -> np.ndarray:
+    """The exciting force per metre of wave amplitude on ``dofs``, ``(omega, dof)``:
+    diffraction plus Froude-Krylov (those present) at the nearest wave heading, conjugated
+    to ``exp(+i omega t)``."""
+    force = np.zeros((data.sizes["omega"], len(dofs)), complex)
+    for name in _FORCES:
+        if name in data:
+            part = data[name].sel(influenced_dof=list(dofs))
+            if "wave_direction" in part.dims:
+                part = part.sel(wave_direction=wave_direction, method="nearest")
+            force = force + np.conj(part.transpose("omega", "influenced_dof").values)
+    return force
 
 
 def _open(dataset_or_path) -> tuple[xr.Dataset, str]:
@@ -164,8 +172,9 @@ def _merge_complex(dataset: xr.Dataset) -> xr.Dataset:
     return merged
 
 
-def _check(dataset: xr.Dataset, source: str) -> None:
-    """An :class:`InputError` naming what the dataset lacks."""
+def _check(dataset: xr.Dataset, source: str, dofs=DOFS) -> None:
+    """An :class:`InputError` naming what the dataset lacks (of ``dofs``, by default the
+    buoy's)."""
     for name in ("omega", "radiating_dof", "influenced_dof", *_MATRICES):
         if name not in dataset.variables:
             raise InputError(f"{source}: no variable {name!r} ({_EXPECTED})")
@@ -175,11 +184,11 @@ def _check(dataset: xr.Dataset, source: str) -> None:
         )
     for coordinate in ("radiating_dof", "influenced_dof"):
         present = [str(d) for d in np.atleast_1d(dataset[coordinate].values)]
-        missing = [d for d in DOFS if d not in present]
+        missing = [d for d in dofs if d not in present]
         if missing:
             raise InputError(
                 f"{source}: no dof {', '.join(missing)} along "
-                f"{coordinate} (expected {', '.join(DOFS)}; found {', '.join(present)})"
+                f"{coordinate} (expected {', '.join(dofs)}; found {', '.join(present)})"
             )
 
 

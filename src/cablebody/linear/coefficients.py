@@ -271,6 +271,14 @@ class Equilibrium:
         above = self.start + SAME_POINT * self.length
         return tuple(j for j in junctions_of(self) if self.grounded is None or j.at > above)
 
+    def end_frame(self, at: str) -> tuple[float, float]:
+        """The string tension (N) and angle (rad) of the equilibrium at an end (``"top"``
+        or ``"bottom"``)."""
+        line = self.line
+        s_end, section = (line.length, len(line.sections) - 1) if at == "top" else (0.0, 0)
+        _, z, tension, angle = self.result.at(s_end)[:, 0]
+        return float(self.string_tension(tension, z, section)), float(angle)
+
     def string_tension(self, tension, z, section) -> np.ndarray:
         """The tension the linear equations use at height ``z`` in ``section`` (index,
         or array of indices): effective or wall, N."""

@@ -243,6 +243,7 @@ def mooring_impedance(
     """
     from ..statics.stiffness import line_stiffness
     from .forces import Layout, _points, _turn_lever
+    from .newton import _condensed
 
     omega = np.atleast_1d(np.asarray(omega, float))
     if omega.ndim != 1 or omega.size == 0 or np.any(~(omega > 0)):
@@ -329,7 +330,7 @@ def line_dynamic_stiffness(
     options = dict(options or {})
     omega = np.atleast_1d(np.asarray(omega, float))
     cable, heading = _planar_cable(statics, drag)
-    frames = {end: _end_frame(cable, end) for end in ("bottom", "top")}
+    frames = {end: cable.equilibrium.end_frame(end) for end in ("bottom", "top")}
     local = np.zeros((omega.size, 6, 6), complex)
     rows = {"bottom": [0, 1, 2], "top": [3, 4, 5]}
     for end in ends:
@@ -400,10 +401,6 @@ def _far_force(state, plane, frame, moving_end):
     return sign * (rotation @ (np.array([1.0, tension])[:, None] * state[:, 2:4].T)).T
 
 
-def _end_frame(cable, end: str) -> tuple[float, float]:
-    return cable.transfer("segments", segments=1).end_frame(end)
-
-
 def _coordinates(result: SystemStaticsResult, layout) -> np.ndarray:
     """The system's coordinates at its equilibrium."""
     system = result.system
@@ -416,18 +413,6 @@ def _coordinates(result: SystemStaticsResult, layout) -> np.ndarray:
             at = layout.offsets[point.name]
             u[at : at + 3] = result.point_positions[point.name]
     return u
-
-
-def _condensed(layout, matrix: np.ndarray) -> np.ndarray:
-    """The free points condensed out at each frequency: ``K_bb - K_bp K_pp^-1 K_pb``."""
-    points = layout.points
-    if not points.size:
-        return matrix
-    others = np.setdiff1d(np.arange(layout.size), points)
-    reduced = matrix.copy()
-    coupling = np.linalg.solve(matrix[:, points][:, :, points], matrix[:, points][:, :, others])
-    reduced[:, others[:, None], others[None, :]] -= matrix[:, others][:, :, points] @ coupling
-    return reduced
 
 
 def _cross(v) -> np.ndarray:

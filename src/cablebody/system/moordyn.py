@@ -146,6 +146,17 @@ def _vector(text: str, source: str, number: int, what: str, axis_z: bool) -> lis
     raise CaseError(f"{source}, line {number}: {what}: expected one value or three (a|b|c)")
 
 
+def file_text(path: str | Path, text: str | None, kind: str) -> str:
+    """``text``, or the file's (UTF-8); an unreadable file is a one-line
+    :class:`CaseError` naming it and its ``kind`` ("MoorDyn", "YAML")."""
+    if text is not None:
+        return text
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except OSError as error:
+        raise CaseError(f"{path}: cannot read the {kind} file ({error.strerror})") from None
+
+
 def read_moordyn(path: str | Path, text: str | None = None):
     """The system of a MoorDyn v2 input file (``cb.load_case`` reads one too).
 
@@ -167,11 +178,7 @@ def read_moordyn(path: str | Path, text: str | None = None):
     from .model import system_from_dict
 
     source = str(path)
-    if text is None:
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except OSError as error:
-            raise CaseError(f"{source}: cannot read the MoorDyn file ({error.strerror})") from None
+    text = file_text(path, text, "MoorDyn")
     data = _system_data(text, source)
     try:
         return system_from_dict(data)

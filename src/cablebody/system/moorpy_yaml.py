@@ -159,14 +159,10 @@ def read_moorpy_yaml(path: str | Path, text: str | None = None):
         With one line naming the file, the line and the key it does not support.
     """
     from .model import system_from_dict
-    from .moordyn import read_moordyn
+    from .moordyn import file_text, read_moordyn
 
     source = str(path)
-    if text is None:
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except OSError as error:
-            raise CaseError(f"{source}: cannot read the YAML file ({error.strerror})") from None
+    text = file_text(path, text, "YAML")
     document = _Document(text, source)
     data = document.data
     if not isinstance(data, dict):

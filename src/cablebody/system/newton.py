@@ -253,14 +253,18 @@ def _result(
 
 def _condensed(layout: Layout, stiffness: np.ndarray) -> np.ndarray:
     """The stiffness with the free points in equilibrium: the Schur complement
-    ``K_bb - K_bp K_pp^-1 K_pb`` over the free points' coordinates ``p``."""
+    ``K_bb - K_bp K_pp^-1 K_pb`` over the free points' coordinates ``p``; ``stiffness`` is
+    one matrix ``(n, n)`` or a stack ``(..., n, n)`` (a dynamic stiffness per frequency),
+    real or complex."""
     points = layout.points
     if not points.size:
         return stiffness
     others = np.setdiff1d(np.arange(layout.size), points)
     reduced = stiffness.copy()
-    coupling = np.linalg.solve(stiffness[np.ix_(points, points)], stiffness[np.ix_(points, others)])
-    reduced[np.ix_(others, others)] -= stiffness[np.ix_(others, points)] @ coupling
+    coupling = np.linalg.solve(
+        stiffness[..., points[:, None], points], stiffness[..., points[:, None], others]
+    )
+    reduced[..., others[:, None], others] -= stiffness[..., others[:, None], points] @ coupling
     return reduced
 
 

@@ -141,18 +141,22 @@ def rigid_body_mass(body, attitude) -> np.ndarray:
 
 def body_restoring(result, name: str) -> np.ndarray:
     """``C``: the body's own restoring 6x6 at the equilibrium ``result`` (waterplane, and
-    the weight's and buoyancy's moments as their levers turn; not the lines)."""
-    from .forces import Layout, _angle_map, evaluate
+    the weight's and buoyancy's moments as their levers turn; not the lines): the body's
+    part of the statics' Jacobian (:mod:`cablebody.system.forces`), without solving a line
+    again."""
+    from .forces import _body_loads, _hydrostatic_matrix, _turn_lever
+    from .rotation import angular_map
 
     system = result.system
-    layout = Layout.of(system)
-    from .impedance import _coordinates
-
-    u = _coordinates(result, layout)
-    state = evaluate(system, layout, u)
-    matrix = state.body_stiffness @ _angle_map(system, layout, u) + state.hydrostatic
-    at = layout.offsets[name]
-    return matrix[at : at + 6, at : at + 6]
+    body = next(b for b in system.bodies if b.name == name)
+    q = np.asarray(result.body_positions[name], float)
+    hydrostatic = _hydrostatic_matrix(body, system.fluid.density, system.fluid.gravity)
+    turning = np.zeros((6, 6))
+    for lever, load in _body_loads(system, body, q, hydrostatic, np.zeros(6)):
+        _turn_lever(turning, lever, 0, load)
+    mapping = np.eye(6)
+    mapping[3:, 3:] = angular_map(q[3:])
+    return turning @ mapping + hydrostatic
 
 
 def body_response(
@@ -179,7 +183,7 @@ def body_response(
     NotApplicableError
         Frequencies of the impedance outside the dataset's.
     """
-    from ..io.capytaine import _FORCES, _merge_complex, _open
+    from ..io.capytaine import _check, _merge_complex, _open, exciting_force
 
     result = impedance.statics
     names = impedance.bodies
@@ -188,17 +192,7 @@ def body_response(
         raise InputError(f"body: expected one of {', '.join(names)}, got {body!r}")
     dataset, source = _open(hydrodynamics)
     dataset = _merge_complex(dataset)
-    for variable in ("added_mass", "radiation_damping"):
-        if variable not in dataset:
-            raise InputError(f"{source}: no variable {variable!r} (a Capytaine dataset)")
-    for coordinate in ("radiating_dof", "influenced_dof"):
-        present = [str(d) for d in np.atleast_1d(dataset[coordinate].values)]
-        missing = [d for d in CAPYTAINE_DOFS if d not in present]
-        if missing:
-            raise InputError(
-                f"{source}: no dof {', '.join(missing)} along {coordinate} (the six rigid "
-                f"dofs {', '.join(CAPYTAINE_DOFS)} are needed)"
-            )
+    _check(dataset, source, CAPYTAINE_DOFS)
     data = dataset.sortby("omega")
     table = np.asarray(data["omega"].values, float)
     omega = impedance.omega
@@ -214,14 +208,7 @@ def body_response(
         values = np.real(values.transpose("omega", "influenced_dof", "radiating_dof").values)
         return _interpolate(table, values, omega)
 
-    force = np.zeros((table.size, 6), complex)
-    for name in _FORCES:
-        if name in data:
-            part = data[name].sel(influenced_dof=dofs)
-            if "wave_direction" in part.dims:
-                part = part.sel(wave_direction=wave_direction, method="nearest")
-            force = force + np.conj(part.transpose("omega", "influenced_dof").values)
-    force = _interpolate(table, force, omega)
+    force = _interpolate(table, exciting_force(data, dofs, wave_direction), omega)
     added, damping = matrices("added_mass"), matrices("radiation_damping")
     system_body = next(b for b in result.system.bodies if b.name == body)
     mass = rigid_body_mass(system_body, result.body_positions[body][3:])

@@ -325,11 +325,9 @@ class Transfer(ABC):
                 )
 
     def end_frame(self, at: str) -> tuple[float, float]:
-        """The string tension (N) and angle (rad) of the equilibrium at an end."""
-        line = self.equilibrium.line
-        s_end, section = (line.length, len(line.sections) - 1) if at == "top" else (0.0, 0)
-        _, z, tension, angle = self.equilibrium.result.at(s_end)[:, 0]
-        return float(self.equilibrium.string_tension(tension, z, section)), float(angle)
+        """The string tension (N) and angle (rad) of the equilibrium at an end
+        (:meth:`Equilibrium.end_frame`)."""
+        return self.equilibrium.end_frame(at)
 
     @staticmethod
     def _finish(lam, at, plane, bases, triangles, arc_length, scale, tension, angle):
